@@ -1,0 +1,34 @@
+# DTF-Net: category-level 6D pose and shape with a deformable template field.
+# Targets, with one direction of dependency:
+#   dtf_core   (core/, no GL, no libtorch)   <- dtf_nets (core/nets, the only libtorch code)
+#   dtf_core   <- dtf_render (render/, OpenGL: EGL, OSMesa, GLFW)
+#   dtf (command line) and dtf-viewer (GUI) in app/ use all three.
+cmake_minimum_required(VERSION 3.25)
+project(dtf_net LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(DTF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DTF_BUILD_TESTS "Build the GoogleTest suite" ON)
+if(DTF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(Dependencies)
+include(EmbedShaders)
+
+add_subdirectory(core)
+add_subdirectory(core/nets)
+add_subdirectory(render)
+add_subdirectory(app)
+if(DTF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,31 @@
+// `dtf`: the command line. Subcommands register themselves (command.h); errors from bad input are
+// caught here once, printed with the file they concern, and turned into exit status 1.
+#include <iostream>
+
+#include "app/cli/command.h"
+#include "core/common/error.h"
+
+namespace dtf::cli {
+std::vector<CommandRegistrar>& commandRegistry() {
+  static std::vector<CommandRegistrar> registry;
+  return registry;
+}
+}  // namespace dtf::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"dtf: category-level 6D pose estimation and shape reconstruction with a deformable template field"};
+  app.require_subcommand(1);
+  for (auto& registrar : dtf::cli::commandRegistry()) registrar(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const dtf::InputError& e) {
+    std::cerr << "dtf: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "dtf: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

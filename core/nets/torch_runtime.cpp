@@ -1,0 +1,30 @@
+#include "core/nets/torch_runtime.h"
+
+#include <torch/torch.h>
+
+#include <stdexcept>
+#include <thread>
+
+namespace dtf::nets {
+
+torch::Device parseDevice(const std::string& name) {
+  if (name == "cpu") return torch::Device(torch::kCPU);
+  if (name.rfind("cuda", 0) == 0) {
+    if (!torch::cuda::is_available())
+      throw std::invalid_argument("--device " + name + ": this libtorch build has no usable CUDA device");
+    return torch::Device(name);
+  }
+  throw std::invalid_argument("--device must be cpu or cuda[:N], got '" + name + "'");
+}
+
+void configureTorchThreads(int threads) {
+  int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  torch::set_num_threads(n);
+  static bool interopSet = false;  // libtorch allows setting inter-op threads only once per process
+  if (!interopSet) {
+    torch::set_num_interop_threads(1);
+    interopSet = true;
+  }
+}
+
+}  // namespace dtf::nets

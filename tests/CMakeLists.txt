@@ -1,0 +1,29 @@
+# One GoogleTest executable per source layer (tests mirror the source tree). Tests whose name
+# starts with "Long" are excluded from the default run (label "long"); see scripts/run-tests.sh.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# dtf_add_test_suite(NAME FOLDER LIBS...): every tests/FOLDER/*.cpp into one executable.
+function(dtf_add_test_suite name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DTF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    DTF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} TEST_FILTER "-Long*" DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+  gtest_discover_tests(${name} TEST_FILTER "Long*" TEST_PREFIX "long." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS long ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+endfunction()
+
+dtf_add_test_suite(dtf_core_tests core dtf_core)
+dtf_add_test_suite(dtf_nets_tests nets dtf_nets dtf_core)
+dtf_add_test_suite(dtf_render_tests render dtf_render dtf_core)
+dtf_add_test_suite(dtf_app_tests app dtf_render dtf_nets dtf_core)
+
+# Command-line and window tests that run the real programs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake OPTIONAL)
