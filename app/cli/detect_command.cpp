@@ -1,0 +1,93 @@
+// `dtf detect --frame PREFIX --out RESULT.json [--model DIR] [--overlay PNG] [--device] [--threads]`:
+// runs the RGB-D detector on one NOCS-layout frame (PREFIX_color.png, PREFIX_depth.png, camera
+// from the nearest intrinsics.json) and writes
+//   RESULT.json  {"frame": PREFIX, "model": DIR, "image_size": [w, h], "timing_ms": {...},
+//                 "objects": [{"category": "mug", "score": 0.91, "center_px": [u, v],
+//                              "code": [v_1 .. v_D], "mask": "RESULT_mask_0.png",
+//                              "mask_pixels": N}, ...]}     (objects in descending score)
+//   RESULT_mask_K.png  beside it, one per object: 8-bit, 255 on the object, 0 elsewhere, the
+//                      frame's size (K is the object's index in "objects").
+// Every file is written atomically. Later stages (pose, size, mesh) plug in as DetectionStages
+// (core/nets/detector_stage.h): see makeStages below.
+#include <iostream>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/cli/command.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/io/nocs_frame_reader.h"
+#include "core/nets/detector_model.h"
+#include "core/nets/detector_overlay.h"
+#include "core/nets/detector_stage.h"
+#include "core/nets/torch_runtime.h"
+
+namespace dtf::cli {
+namespace {
+
+struct DetectArgs {
+  std::string frame, out, model = "assets/detector", overlay, device = "cpu";
+  int threads = 0;
+};
+
+void writePng(const std::filesystem::path& file, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw InputError(file.string(), "cannot encode the PNG");
+  writeBytesAtomically(file, std::string(bytes.begin(), bytes.end()));
+}
+
+// Extension point: the stages that run after the detector, built from the command's options (the
+// pose stage adds its own option and appends itself here).
+std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs&) { return {}; }
+
+void runDetect(const DetectArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  torch::Device device = nets::parseDevice(a.device);
+  nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
+  RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
+  nets::DetectionTiming timing;
+  auto dets = model.detect(frame.colorBgr, frame.depthMm, &timing);
+
+  const std::filesystem::path out(a.out);
+  const std::string stem = (out.parent_path() / out.stem()).string();
+  nlohmann::json objects = nlohmann::json::array();
+  for (size_t k = 0; k < dets.size(); ++k) {
+    const std::filesystem::path maskFile = stem + "_mask_" + std::to_string(k) + ".png";
+    writePng(maskFile, dets[k].mask);
+    objects.push_back({{"category", categoryName(dets[k].category)},
+                       {"score", dets[k].score},
+                       {"center_px", {dets[k].centerPx.x, dets[k].centerPx.y}},
+                       {"code", dets[k].code},
+                       {"mask", maskFile.filename().string()},
+                       {"mask_pixels", cv::countNonZero(dets[k].mask)}});
+  }
+  for (auto& stage : makeStages(a)) stage->run(frame, dets, objects, a.out);
+  nlohmann::json result = {{"frame", a.frame},
+                           {"model", a.model},
+                           {"image_size", {frame.colorBgr.cols, frame.colorBgr.rows}},
+                           {"timing_ms", {{"network", timing.networkMs}, {"decode", timing.decodeMs}}},
+                           {"objects", objects}};
+  writeBytesAtomically(out, result.dump(2) + "\n");
+  if (!a.overlay.empty()) writePng(a.overlay, nets::drawDetections(frame.colorBgr, dets));
+  std::cout << dets.size() << " object(s) in " << a.frame << " (" << timing.networkMs + timing.decodeMs
+            << " ms); written " << a.out << "\n";
+}
+
+void registerDetect(CLI::App& app) {
+  auto args = std::make_shared<DetectArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "detect",
+      "detect objects in one frame: category, score, centre pixel, code and mask per object. Writes RESULT.json "
+      "and, beside it, RESULT_mask_K.png (8-bit, 255 = object K of \"objects\", the frame's size)");
+  cmd->add_option("--frame", args->frame, "frame prefix DIR/NNNN (NNNN_color.png, NNNN_depth.png)")->required();
+  cmd->add_option("--out", args->out, "RESULT.json (masks are written beside it)")->required();
+  cmd->add_option("--model", args->model, "detector model folder")->capture_default_str();
+  cmd->add_option("--overlay", args->overlay, "also write a PNG with masks, peaks and categories drawn");
+  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->callback([args] { runDetect(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerDetect)
+}  // namespace dtf::cli

@@ -1,0 +1,98 @@
+// `dtf eval --data DIR --split test --stage STAGE --out RESULT.json [...]`: evaluates one stage of
+// the method on DIR/scenes/<split>. Stages:
+//   detector  AP of the peaks per category and mean, mask IoU of hits, code error against the
+//             field's codes (with --field: training instances from its manifest, unseen ones by
+//             its auto-decoding on DIR/instances/<split>/*.sdf, cached in RESULT.codes.json),
+//             milliseconds per frame. See core/nets/detector_evaluation.h.
+// Extension point: a stage is one entry of stageRunners() (the pose issue adds the full pipeline).
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+#include "app/cli/command.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/nets/detector_evaluation.h"
+#include "core/nets/detector_reference_codes.h"
+#include "core/nets/torch_runtime.h"
+#include "core/nets/training_progress_bar.h"
+
+namespace dtf::cli {
+namespace {
+
+struct EvalArgs {
+  std::string data, split = "test", stage = "detector", out, detectorModel = "assets/detector", field, device = "cpu";
+  int threads = 0, maxFrames = 0;
+};
+
+nlohmann::json evalDetectorStage(const EvalArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::DetectorModel model = nets::DetectorModel::load(a.detectorModel, device);
+  std::unique_ptr<nets::FieldCodeTable> codes;
+  if (!a.field.empty()) {
+    std::cout << "reference codes from " << a.field << " ...\n";
+    const std::filesystem::path out(a.out);
+    codes = std::make_unique<nets::FieldCodeTable>(nets::referenceCodesForSplit(
+        a.field, a.data, a.split, device, (out.parent_path() / out.stem()).string() + ".codes.json", &std::cout));
+  }
+  const auto sceneDir = std::filesystem::path(a.data) / "scenes" / a.split;
+  std::unique_ptr<nets::TrainingProgressBar> bar;
+  auto eval = nets::evaluateDetector(model, sceneDir, codes.get(), a.maxFrames, [&](int done, int total) {
+    if (!bar) bar = std::make_unique<nets::TrainingProgressBar>("eval detector", total, std::cout);
+    bar->update(done);
+  });
+  if (bar) bar->finish();
+  nlohmann::json j = eval.toJson();
+  j["stage"] = "detector";
+  j["data"] = a.data;
+  j["split"] = a.split;
+  j["model"] = a.detectorModel;
+  j["field"] = a.field;
+  j["threads"] = torch::get_num_threads();
+  j["device"] = a.device;
+  j["input_size"] = {model.config.inputWidth, model.config.inputHeight};
+  j["score_threshold"] = model.config.scoreThreshold;
+  std::cout << std::fixed << std::setprecision(3) << "mean AP " << j["mean"]["ap"].get<double>() << ", "
+            << eval.msPerFrame << " ms/frame over " << eval.frames << " frames\n";
+  return j;
+}
+
+const std::map<std::string, std::function<nlohmann::json(const EvalArgs&)>>& stageRunners() {
+  static const std::map<std::string, std::function<nlohmann::json(const EvalArgs&)>> runners = {
+      {"detector", evalDetectorStage},
+  };
+  return runners;
+}
+
+void runEval(const EvalArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  auto it = stageRunners().find(a.stage);
+  if (it == stageRunners().end()) {
+    std::string known;
+    for (const auto& [name, _] : stageRunners()) known += (known.empty() ? "" : ", ") + name;
+    throw InputError("--stage", "unknown stage '" + a.stage + "' (known: " + known + ")");
+  }
+  nlohmann::json result = it->second(a);
+  writeBytesAtomically(a.out, result.dump(2) + "\n");
+  std::cout << "written " << a.out << "\n";
+}
+
+void registerEval(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "evaluate a stage of the method on a data set split");
+  cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>)")->required();
+  cmd->add_option("--split", args->split, "scene split")->capture_default_str();
+  cmd->add_option("--stage", args->stage, "what to evaluate: detector")->capture_default_str();
+  cmd->add_option("--out", args->out, "result JSON")->required();
+  cmd->add_option("--detector", args->detectorModel, "detector model folder")->capture_default_str();
+  cmd->add_option("--field", args->field, "field model folder (reference codes for the code error)");
+  cmd->add_option("--max-frames", args->maxFrames, "evaluate only the first N frames (0 = all)")->capture_default_str();
+  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->callback([args] { runEval(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerEval)
+}  // namespace dtf::cli

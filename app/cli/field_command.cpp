@@ -1,0 +1,227 @@
+// `dtf field mesh|fit|eval|export|bench-mesh`: using a trained deformable template field.
+//   mesh        marching cubes of a category template, a training instance, a code file, or a blend
+//   fit         code inference from an observed point cloud (canonical frame) -> code JSON
+//   eval        the shape benchmark of issue 5 -> FIELD.json and a table
+//   export      the weights in the plain .dtfw format (core/nets/field_weights_format.md)
+//   bench-mesh  mesh extraction time at 64^3 and 128^3, dense vs sparse, in one run
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "app/cli/command.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/io/mesh_file.h"
+#include "core/nets/field_code_inference.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/field_query.h"
+#include "core/nets/field_shape_benchmark.h"
+#include "core/nets/field_weights_export.h"
+#include "core/nets/torch_runtime.h"
+#include "core/nets/training_progress_bar.h"
+
+namespace dtf::cli {
+namespace {
+
+struct FieldArgs {
+  std::string model, category, instance, code, interpolate, out, points, data, split = "test", from = "sdf";
+  std::string device = "cpu", viewDir;
+  int resolution = 64, threads = 0, maxPerCategory = 0, repeats = 3;
+  float t = 0.5f;
+  bool dense = false;
+};
+
+Category parseCategory(const std::string& name) {
+  auto c = categoryFromName(name);
+  if (!c || *c == Category::Distractor) throw InputError("--category", "unknown category '" + name + "'");
+  return *c;
+}
+
+nlohmann::json readJson(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+// --category C | --instance NAME | --code FILE, optionally blended towards --interpolate NAME by --t.
+nets::FieldCode chooseCode(nets::FieldModel& model, const FieldArgs& a) {
+  auto byName = [&](const std::string& name) {
+    int i = model.instanceIndex(name);
+    if (i < 0) throw InputError(a.model, "model has no instance '" + name + "'");
+    return nets::instanceFieldCode(model, i);
+  };
+  int given = !a.category.empty() + !a.instance.empty() + !a.code.empty();
+  if (given != 1) throw std::invalid_argument("give exactly one of --category, --instance, --code");
+  nets::FieldCode code = !a.category.empty() ? nets::categoryTemplateCode(model, parseCategory(a.category))
+                         : !a.instance.empty() ? byName(a.instance)
+                                               : nets::fieldCodeFromJson(readJson(a.code), model, a.code);
+  if (!a.interpolate.empty()) code = nets::interpolateCodes(code, byName(a.interpolate), a.t);
+  return code;
+}
+
+void writeMesh(const std::string& file, const TriangleMesh& mesh) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  if (ext == ".glb" || ext == ".gltf")
+    throw InputError(file, "glTF output is not available in this build yet: use .ply or .obj");
+  writeTriangleMesh(file, mesh);
+}
+
+void runMesh(const FieldArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldModel model = nets::loadFieldModel(a.model, device);
+  nets::FieldCode code = chooseCode(model, a);
+  MarchingCubesStats stats;
+  auto t0 = std::chrono::steady_clock::now();
+  TriangleMesh mesh = nets::extractFieldMesh(model, code, {a.resolution, !a.dense}, device, &stats);
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (mesh.empty()) throw InputError(a.out, "the field's zero level set is empty for this code");
+  writeMesh(a.out, mesh);
+  std::cout << "wrote " << a.out << ": " << mesh.vertices.size() << " vertices, " << mesh.triangles.size()
+            << " triangles (" << a.resolution << "^3 " << (a.dense ? "dense" : "sparse") << ", " << stats.fieldEvaluations
+            << " field evaluations, " << std::fixed << std::setprecision(1) << ms << " ms)\n";
+}
+
+void runFit(const FieldArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldModel model = nets::loadFieldModel(a.model, device);
+  TriangleMesh cloud = readTriangleMesh(a.points);
+  std::optional<Eigen::Vector3f> dir;
+  if (!a.viewDir.empty()) {
+    Eigen::Vector3f d;
+    if (std::sscanf(a.viewDir.c_str(), "%f,%f,%f", &d.x(), &d.y(), &d.z()) != 3 || d.norm() == 0)
+      throw InputError("--view-dir", "expected x,y,z, got '" + a.viewDir + "'");
+    dir = d.normalized();
+  }
+  nets::CodeFitData data = nets::fitDataFromObservedPoints(cloud.vertices, dir);
+  nets::CodeFitResult r = a.category.empty()
+                              ? nets::fitCodeAnyCategory(model, nets::FitTarget::DeformationCode, data, device)
+                              : nets::fitCode(model, parseCategory(a.category), nets::FitTarget::DeformationCode, data, device);
+  nlohmann::json j = nets::fieldCodeToJson(r.code);
+  j["fit"] = {{"points", cloud.vertices.size()}, {"steps", r.steps}, {"final_loss", r.finalLoss}, {"milliseconds", r.milliseconds}};
+  writeBytesAtomically(a.out, j.dump(1) + "\n");
+  std::cout << "fitted a " << categoryName(r.code.category) << " code to " << cloud.vertices.size() << " points in "
+            << r.steps << " steps, " << std::fixed << std::setprecision(0) << r.milliseconds << " ms (loss "
+            << std::setprecision(5) << r.finalLoss << "); wrote " << a.out << "\n";
+}
+
+void runEval(const FieldArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldModel model = nets::loadFieldModel(a.model, device);
+  std::vector<nets::BenchmarkInstance> instances;
+  for (auto& s : nets::loadFieldShapes(a.data, a.split, a.maxPerCategory)) {
+    auto meshFile = std::filesystem::path(a.data) / "instances" / a.split / (s.name + ".ply");
+    instances.push_back({std::move(s), readTriangleMesh(meshFile)});
+  }
+  nets::ShapeBenchmarkOptions o;
+  o.from = a.from;
+  o.resolution = a.resolution;
+  o.device = device;
+  nets::TrainingProgressBar bar("eval " + a.from, static_cast<int>(instances.size()), std::cout);
+  o.progress = [&](int done, int) { bar.update(done); };
+  nlohmann::json result = nets::runShapeBenchmark(model, instances, o);
+  bar.finish();
+  result["model"] = a.model;
+  result["data"] = a.data;
+  result["split"] = a.split;
+  writeBytesAtomically(a.out, result.dump(1) + "\n");
+  std::cout << nets::shapeBenchmarkTable(result) << "fit ms per instance: deepsdf "
+            << result["timing_ms"]["fit_deepsdf_mean"].get<double>() << ", field "
+            << result["timing_ms"]["fit_field_mean"].get<double>() << "; wrote " << a.out << "\n";
+}
+
+void runExport(const FieldArgs& a) {
+  nets::FieldModel model = nets::loadFieldModel(a.model);
+  nets::exportFieldWeights(model, a.out);
+  std::cout << "wrote " << a.out << " (" << std::filesystem::file_size(a.out) << " bytes)\n";
+}
+
+void runBenchMesh(const FieldArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldModel model = nets::loadFieldModel(a.model, device);
+  Category c = a.category.empty() ? Category::Mug : parseCategory(a.category);
+  nets::FieldCode code = nets::instanceFieldCode(model, 0);
+  for (size_t i = 0; i < model.names.size(); ++i)
+    if (model.categories[i] == c) {
+      code = nets::instanceFieldCode(model, static_cast<int>(i));
+      break;
+    }
+  std::cout << "mesh extraction of " << categoryName(code.category) << " (full field T(p + o, g) + ds), "
+            << torch::get_num_threads() << " thread(s), best of " << a.repeats << "\n";
+  std::cout << "res   mode    ms      evaluations  triangles\n";
+  for (int res : {64, 128})
+    for (bool sparse : {false, true}) {
+      double best = 1e300;
+      MarchingCubesStats stats;
+      size_t tris = 0;
+      for (int r = 0; r < std::max(1, a.repeats); ++r) {
+        stats = {};
+        auto t0 = std::chrono::steady_clock::now();
+        TriangleMesh m = nets::extractFieldMesh(model, code, {res, sparse}, device, &stats);
+        best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        tris = m.triangles.size();
+      }
+      std::cout << std::setw(4) << res << "  " << (sparse ? "sparse" : "dense ") << "  " << std::setw(7) << std::fixed
+                << std::setprecision(1) << best << "  " << std::setw(11) << stats.fieldEvaluations << "  " << tris << "\n";
+    }
+}
+
+void registerField(CLI::App& app) {
+  auto a = std::make_shared<FieldArgs>();
+  CLI::App* field = app.add_subcommand("field", "use a trained deformable template field");
+  field->require_subcommand(1);
+  auto common = [&](CLI::App* c) {
+    c->add_option("--model", a->model, "model folder (manifest.json, field.pt)")->required();
+    c->add_option("--device", a->device, "cpu or cuda[:N]");
+    c->add_option("--threads", a->threads, "torch threads (0 = all cores)");
+    c->parse_complete_callback([a] { nets::configureTorchThreads(a->threads); });
+  };
+  CLI::App* mesh = field->add_subcommand("mesh", "marching cubes of a template, an instance or a code");
+  common(mesh);
+  mesh->add_option("--category", a->category, "the category template g_i");
+  mesh->add_option("--instance", a->instance, "a training instance's code");
+  mesh->add_option("--code", a->code, "a code JSON from `dtf field fit`");
+  mesh->add_option("--interpolate", a->interpolate, "blend towards this training instance");
+  mesh->add_option("--t", a->t, "blend weight 0..1 for --interpolate");
+  mesh->add_option("--res", a->resolution, "cells per axis (8 * 2^k for the sparse hierarchy)");
+  mesh->add_flag("--dense", a->dense, "dense marching cubes instead of sparse");
+  mesh->add_option("--out", a->out, "mesh file (.ply, .obj)")->required();
+  mesh->callback([a] { runMesh(*a); });
+
+  CLI::App* fit = field->add_subcommand("fit", "infer a deformation code from an observed point cloud");
+  common(fit);
+  fit->add_option("--points", a->points, "points in the canonical frame (.ply or .obj vertices)")->required();
+  fit->add_option("--category", a->category, "category (default: try all six, keep the best)");
+  fit->add_option("--view-dir", a->viewDir, "x,y,z camera viewing direction (adds free-space points)");
+  fit->add_option("--out", a->out, "code JSON")->required();
+  fit->callback([a] { runFit(*a); });
+
+  CLI::App* eval = field->add_subcommand("eval", "shape benchmark on unseen instances -> FIELD.json");
+  common(eval);
+  eval->add_option("--data", a->data, "data set folder")->required();
+  eval->add_option("--split", a->split, "instance split");
+  eval->add_option("--from", a->from, "fit codes from full SDF samples or a partial view")->check(CLI::IsMember({"sdf", "partial"}));
+  eval->add_option("--res", a->resolution, "marching-cubes resolution of the reconstructions");
+  eval->add_option("--max-per-category", a->maxPerCategory, "at most N instances per category (0 = all)");
+  eval->add_option("--out", a->out, "FIELD.json")->required();
+  eval->callback([a] { runEval(*a); });
+
+  CLI::App* exp = field->add_subcommand("export", "write the weights in the plain .dtfw format");
+  common(exp);
+  exp->add_option("--out", a->out, "FILE.dtfw")->required();
+  exp->callback([a] { runExport(*a); });
+
+  CLI::App* bench = field->add_subcommand("bench-mesh", "time mesh extraction, 64^3 and 128^3, dense vs sparse");
+  common(bench);
+  bench->add_option("--category", a->category, "which category's first instance (default mug)");
+  bench->add_option("--repeats", a->repeats, "runs per setting (the best is reported)");
+  bench->callback([a] { runBenchMesh(*a); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerField)
+}  // namespace dtf::cli

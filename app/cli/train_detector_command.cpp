@@ -1,0 +1,119 @@
+// `dtf train detector --data DIR --config FILE --out DIR [--field MODEL_DIR] [--split train]
+//  [--device cpu|cuda] [--threads N] [--resume] [--max-frames N]`: trains the RGB-D detector on
+// DIR/scenes/<split>, with its V map supervised by the field model's per-instance codes (no
+// --field: no code loss). OUT receives the model (detector_config.json, detector.pt), the
+// checkpoint (resumable with --resume), training_log.csv, loss_curve.png and training.json.
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/command.h"
+#include "core/common/atomic_file.h"
+#include "core/nets/detector_model.h"
+#include "core/nets/detector_trainer.h"
+#include "core/nets/torch_runtime.h"
+#include "core/nets/training_loss_plot.h"
+#include "core/nets/training_progress_bar.h"
+
+namespace dtf::cli {
+namespace {
+
+struct TrainDetectorArgs {
+  std::string data, config, out, field, split = "train", device = "cpu";
+  int threads = 0, maxFrames = 0;
+  bool resume = false;
+};
+
+void runTrainDetector(const TrainDetectorArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  torch::Device device = nets::parseDevice(a.device);
+  nets::DetectorConfig config = nets::readDetectorConfig(a.config);
+  nets::FieldCodeTable codes;
+  if (!a.field.empty()) {
+    codes = nets::readFieldCodeTable(a.field);
+    if (codes.codeSize != config.codeSize)
+      std::cout << "codeSize " << config.codeSize << " -> " << codes.codeSize << " (the field's code size)\n";
+    config.codeSize = codes.codeSize;
+  }
+  const auto sceneDir = std::filesystem::path(a.data) / "scenes" / a.split;
+  std::cout << "loading frames of " << sceneDir.string() << " ...\n";
+  auto frames = nets::loadDetectorFrames(sceneDir, config, a.field.empty() ? nullptr : &codes, a.maxFrames);
+  int objects = 0, withCode = 0;
+  for (const auto& f : frames)
+    for (const auto& inst : f.instances) ++objects, withCode += inst.code.empty() ? 0 : 1;
+  std::cout << frames.size() << " frames, " << objects << " objects (" << withCode << " with a field code)\n";
+  if (!a.field.empty() && withCode == 0)
+    std::cout << "warning: no object's model name is in " << a.field << "/manifest.json: the code loss is off\n";
+
+  nets::DetectorModel model(config, device);
+  const int64_t params = nets::countParameters(*model.net);
+  const int64_t flops = nets::measureDetectorFlops(model.net, config);
+  std::cout << "detector: w=" << config.baseWidth << ", input " << config.inputWidth << "x" << config.inputHeight
+            << ", " << params << " parameters, " << std::fixed << std::setprecision(3) << flops / 1e9
+            << " GFLOPs per frame; " << torch::get_num_threads() << " thread(s), device " << a.device << "\n";
+
+  std::filesystem::path out(a.out);
+  std::filesystem::create_directories(out);
+  nets::TrainingProgressBar bar("detector", config.steps, std::cout);
+  nets::DetectorTrainingOptions options;
+  options.device = device;
+  options.checkpointDir = out;
+  options.resume = a.resume;
+  options.onStep = [&](int step, int, const nets::DetectorLogRow& r) {
+    std::ostringstream s;
+    s << std::setprecision(4) << "loss " << r.total << " (k " << r.heatmap << " v " << r.code << " seg " << r.seg
+      << ") " << std::setprecision(3) << r.imagesPerSecond << " img/s";
+    bar.update(step, s.str());
+  };
+  nets::DetectorTrainingReport report = nets::trainDetector(model.net, frames, config, options);
+  bar.finish();
+  if (report.resumedFrom) std::cout << "resumed from step " << report.resumedFrom << "\n";
+
+  model.save(out);
+  nets::writeDetectorLog(out / "training_log.csv", report.log);
+  std::vector<nets::LossSeries> series(4);
+  series[0].name = "total";
+  series[1].name = "heatmap (focal)";
+  series[2].name = "code (L2)";
+  series[3].name = "segmentation (BCE)";
+  for (const auto& r : report.log) {
+    const double v[4] = {r.total, r.heatmap, r.code, r.seg};
+    for (int i = 0; i < 4; ++i) series[i].x.push_back(r.step), series[i].y.push_back(v[i]);
+  }
+  nets::writeLossCurvePng(out / "loss_curve.png", series, "detector training loss");
+  nlohmann::json training = {{"data", a.data},         {"split", a.split},
+                             {"field", a.field},       {"frames", frames.size()},
+                             {"objects", objects},     {"objects_with_code", withCode},
+                             {"steps", report.steps},  {"resumed_from", report.resumedFrom},
+                             {"seconds", report.seconds}, {"threads", torch::get_num_threads()},
+                             {"device", a.device},     {"parameters", params},
+                             {"flops_per_frame", flops}};
+  writeBytesAtomically(out / "training.json", training.dump(2) + "\n");
+  std::cout << "trained in " << std::setprecision(1) << report.seconds << " s; model in " << out.string() << "\n";
+}
+
+void registerTrainDetector(CLI::App& app) {
+  CLI::App* train = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "train") train = sub;
+  if (!train) {
+    train = app.add_subcommand("train", "train a network");
+    train->require_subcommand(1);
+  }
+  auto args = std::make_shared<TrainDetectorArgs>();
+  CLI::App* cmd = train->add_subcommand("detector", "train the RGB-D detector (heatmap, codes, masks)");
+  cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>)")->required();
+  cmd->add_option("--config", args->config, "detector config JSON (assets/detector/train_config.json)")->required();
+  cmd->add_option("--out", args->out, "output folder: model, checkpoint, log, curve")->required();
+  cmd->add_option("--field", args->field, "trained field model folder: its codes supervise the V map");
+  cmd->add_option("--split", args->split, "scene split to train on")->capture_default_str();
+  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--max-frames", args->maxFrames, "use only the first N frames (0 = all)")->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "continue from OUT/detector_checkpoint.pt");
+  cmd->callback([args] { runTrainDetector(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerTrainDetector)
+}  // namespace dtf::cli

@@ -1,0 +1,104 @@
+// `dtf train field --data DIR --config FILE --out DIR [--device cpu] [--threads N] [--resume]`:
+// the two-stage training of the deformable template field on DIR/instances/train, with a progress
+// bar, checkpoints in OUT (resumable), and beside the model the loss log (CSV) and its curve (PNG).
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/command.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/field_trainer.h"
+#include "core/nets/torch_runtime.h"
+#include "core/nets/training_loss_plot.h"
+#include "core/nets/training_progress_bar.h"
+
+namespace dtf::cli {
+namespace {
+
+struct TrainFieldArgs {
+  std::string data, config, out, device = "cpu", split = "train";
+  int threads = 0, maxPerCategory = 0;
+  bool resume = false;
+};
+
+std::string throughput(double pps) {
+  std::ostringstream s;
+  s.precision(3);
+  s << pps / 1000 << "k pts/s";
+  return s.str();
+}
+
+void runTrainField(const TrainFieldArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldConfig config = nets::loadFieldConfig(a.config);
+  auto shapes = nets::loadFieldShapes(a.data, a.split, a.maxPerCategory);
+  std::cout << "training the field on " << shapes.size() << " instances of " << a.data << " (" << a.split << "), "
+            << torch::get_num_threads() << " thread(s), device " << a.device << "\n";
+  nets::FieldModel model = nets::makeFieldModel(config, shapes);
+  std::unique_ptr<nets::TrainingProgressBar> bar;
+  int barStage = 0;
+  nets::FieldTrainingOptions options;
+  options.device = device;
+  options.checkpointDir = a.out;
+  options.resume = a.resume;
+  options.onStep = [&](const nets::TrainingStatus& s) {
+    if (s.stage != barStage) {
+      if (bar) bar->finish();
+      bar = std::make_unique<nets::TrainingProgressBar>("stage " + std::to_string(s.stage), s.steps, std::cout);
+      barStage = s.stage;
+    }
+    std::ostringstream suffix;
+    suffix << "loss " << s.loss << " " << throughput(s.pointsPerSecond);
+    if (s.step == s.steps) bar->finish(suffix.str()), bar.reset(), barStage = -s.stage;
+    else bar->update(s.step, suffix.str());
+  };
+  nets::FieldTrainingReport report = nets::trainField(model, shapes, options);
+  if (bar) bar->finish();
+  if (report.resumedStage) std::cout << "resumed from stage " << report.resumedStage << " step " << report.resumedStep << "\n";
+  nlohmann::json training = report.toJson();
+  training["data"] = a.data;
+  training["split"] = a.split;
+  training["threads"] = torch::get_num_threads();
+  training["device"] = a.device;
+  nets::saveFieldModel(model, a.out, training);
+  std::filesystem::path out(a.out);
+  nets::writeLossCsv(out / "loss_log.csv", report.log);
+  std::vector<nets::LossSeries> series(2);
+  series[0].name = "stage 1 (T, z)";
+  series[1].name = "stage 2 (D, v)";
+  for (const auto& r : report.log) {
+    auto& s = series[r.stage - 1];
+    s.x.push_back(r.stage == 1 ? r.step : config.stage1Steps + r.step);
+    s.y.push_back(r.sdfLoss);
+  }
+  nets::writeLossCurvePng(out / "loss_curve.png", series, "field training: clamped L1 SDF loss");
+  std::cout << "stage 1: " << report.stageSeconds[0] << " s, " << throughput(report.pointsPerSecond[0]) << "; stage 2: "
+            << report.stageSeconds[1] << " s, " << throughput(report.pointsPerSecond[1]) << "\nwrote " << a.out
+            << "/{manifest.json, field.pt, loss_log.csv, loss_curve.png}\n";
+}
+
+void registerTrainField(CLI::App& app) {
+  // `train` may be shared by other trainers (train detector ...): reuse it when it exists.
+  CLI::App* train = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "train") train = sub;
+  if (!train) {
+    train = app.add_subcommand("train", "train a network");
+    train->require_subcommand(1);
+  }
+  auto args = std::make_shared<TrainFieldArgs>();
+  CLI::App* cmd = train->add_subcommand("field", "train the deformable template field (two stages)");
+  cmd->add_option("--data", args->data, "data set folder (DIR/instances/<split>/*.sdf)")->required();
+  cmd->add_option("--config", args->config, "field config JSON (assets/field/field.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "model folder (checkpoints, manifest, weights, log)")->required();
+  cmd->add_option("--device", args->device, "cpu or cuda[:N]");
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)");
+  cmd->add_option("--split", args->split, "instance split to train on");
+  cmd->add_option("--max-per-category", args->maxPerCategory, "use at most N instances per category (0 = all)");
+  cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
+  cmd->callback([args] { runTrainField(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerTrainField)
+}  // namespace dtf::cli

@@ -1,0 +1,97 @@
+// A scene like CAMERA25's: objects standing upright on a table top, each turned by a random yaw,
+// not intersecting (their footprint circles on the table are disjoint), plus a few distractors.
+// World frame: the table top is the plane y = 0, +y up (the table normal), metres. An object's
+// canonical y axis is the world's +y; it stands on the table with its lowest point at y = 0.
+// Occlusion between objects is allowed: only the camera decides it.
+#pragma once
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/common/category.h"
+#include "core/data/scene_appearance.h"
+#include "core/data/random.h"
+#include "core/geometry/triangle_mesh.h"
+
+namespace dtf {
+
+// A shape the layout can place: its canonical mesh (NOCS frame, diagonal 1) and metric scale.
+struct SceneModel {
+  std::string name;                 // "mug_0007", "distractor_box_03"
+  Category category = Category::Distractor;
+  TriangleMesh mesh;                // canonical, with normals
+  double scaleM = 0.1;              // metric length of the tight-box diagonal
+  Eigen::Vector3d sizeM = Eigen::Vector3d::Constant(0.1 / std::sqrt(3.0));  // metric box extents
+  nlohmann::json params = nlohmann::json::object();  // shape parameters, copied to gt.json
+  // Canonical radius of the footprint (max sqrt(x^2 + z^2) over the vertices) and lowest y.
+  double footprintRadius = 0.5, bottomY = -0.5;
+  // Which named part a canonical point belongs to (ShapeInstance::part), and the index of the
+  // "handle" part; empty / -1 for shapes without a handle. handle_visible is decided with them.
+  std::function<int(const Eigen::Vector3f&)> part;
+  int handlePart = -1;
+};
+
+// Fills footprintRadius and bottomY from the mesh.
+void measureSceneModel(SceneModel& model);
+
+struct SceneCatalog {
+  std::vector<SceneModel> instances;    // category objects of one split
+  std::vector<SceneModel> distractors;  // category 0
+};
+
+struct SceneObject {
+  int instanceId = 1;          // value in the mask and meta.txt, 1..n
+  bool distractor = false;     // model is catalog.distractors[modelIndex], else instances
+  int modelIndex = 0;
+  double yawRad = 0.0;         // rotation about world +y
+  Eigen::Vector3d positionM = Eigen::Vector3d::Zero();  // world position of the canonical origin
+  ObjectAppearance appearance;
+};
+
+struct TableAppearance {
+  Eigen::Vector3f colorA{0.55f, 0.4f, 0.25f}, colorB{0.4f, 0.28f, 0.16f};  // grain colours
+  float grainFrequency = 12.0f;  // stripes per metre along the grain
+  float grainAngle = 0.0f;       // direction of the grain on the table (radians)
+  Eigen::Vector3f floorColor{0.3f, 0.3f, 0.32f};
+  std::uint64_t seed = 0;
+};
+
+struct SceneLight {
+  Eigen::Vector3d towardsLight = Eigen::Vector3d(0.3, 1.0, 0.2).normalized();  // world, unit
+  double ambient = 0.35, diffuse = 0.75;
+};
+
+struct SceneLayout {
+  std::vector<SceneObject> objects;
+  TableAppearance table;
+  SceneLight light;
+  double tableHalfSizeM = 0.9;  // the table top is [-h, h]^2 in world x, z
+  double tableHeightM = 0.75;   // the floor is at y = -tableHeightM
+};
+
+struct SceneLayoutOptions {
+  int minObjects = 1, maxObjects = 6;          // category objects
+  int minDistractors = 0, maxDistractors = 2;
+  double gapM = 0.005;  // minimum gap between footprint circles
+  // Objects are placed uniformly in a disc of radius placementBaseM + placementPerObjectM * n
+  // around the table centre (n = number of objects), retried up to 200 times each and dropped
+  // when no free spot is found.
+  double placementBaseM = 0.08, placementPerObjectM = 0.05;
+};
+
+// Deterministic for a given catalog, options and RNG state. Throws InputError when the catalog
+// has no instances but objects are requested.
+SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOptions& options, Rng& rng);
+
+// The model behind an object.
+const SceneModel& sceneModel(const SceneCatalog& catalog, const SceneObject& object);
+
+// Object -> world rotation (yaw about +y) and the metric transform p_world = R (s p) + position.
+Eigen::Matrix3d objectToWorldRotation(const SceneObject& object);
+
+// Radius (m) of the smallest disc around the table centre containing every footprint.
+double layoutRadiusM(const SceneCatalog& catalog, const SceneLayout& layout);
+
+}  // namespace dtf

@@ -1,0 +1,124 @@
+#include "core/geometry/marching_cubes_sparse.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+#include "core/geometry/marching_cubes_polygonizer.h"
+
+namespace dtf {
+
+namespace {
+
+// Field values by finest-grid point index, filled a level at a time in batches.
+class FieldCache {
+ public:
+  FieldCache(const BatchedField& field, const MarchingCubesGrid& grid, size_t maxBatch, MarchingCubesStats& stats)
+      : field_(field), grid_(grid), maxBatch_(maxBatch), stats_(stats) {}
+
+  // Queues grid point (i, j, k) (finest indices) unless already known or queued.
+  void request(int i, int j, int k) {
+    const int64_t key = grid_.pointIndex(i, j, k);
+    if (values_.try_emplace(key, 0.0f).second) {
+      pendingKeys_.push_back(key);
+      pendingPoints_.push_back(grid_.point(i, j, k));
+    }
+  }
+
+  void evaluatePending() {
+    std::vector<Eigen::Vector3f> batch;
+    std::vector<float> sdf;
+    for (size_t start = 0; start < pendingPoints_.size(); start += maxBatch_) {
+      const size_t end = std::min(pendingPoints_.size(), start + maxBatch_);
+      batch.assign(pendingPoints_.begin() + start, pendingPoints_.begin() + end);
+      field_(batch, sdf);
+      if (sdf.size() != batch.size()) throw std::runtime_error("marchingCubesSparse: field returned the wrong count");
+      for (size_t m = start; m < end; ++m) values_[pendingKeys_[m]] = sdf[m - start];
+      stats_.fieldEvaluations += batch.size();
+      ++stats_.fieldCalls;
+    }
+    pendingKeys_.clear();
+    pendingPoints_.clear();
+  }
+
+  float value(int i, int j, int k) const { return values_.at(grid_.pointIndex(i, j, k)); }
+
+ private:
+  const BatchedField& field_;
+  MarchingCubesGrid grid_;
+  size_t maxBatch_;
+  MarchingCubesStats& stats_;
+  std::unordered_map<int64_t, float> values_;
+  std::vector<int64_t> pendingKeys_;
+  std::vector<Eigen::Vector3f> pendingPoints_;
+};
+
+}  // namespace
+
+TriangleMesh marchingCubesSparse(const BatchedField& field, const MarchingCubesGrid& grid,
+                                 const SparseMarchingCubesOptions& options, MarchingCubesStats* stats) {
+  if (grid.resolution < 1 || !(grid.halfExtent > 0)) throw std::invalid_argument("marchingCubesSparse: bad grid");
+  // Halve while the resolution is even and stays >= minCoarseResolution.
+  int levels = 0;
+  while (grid.resolution % (2 << levels) == 0 && (grid.resolution >> (levels + 1)) >= options.minCoarseResolution)
+    ++levels;
+  MarchingCubesStats local;
+  FieldCache cache(field, grid, std::max<size_t>(1, options.maxBatch), local);
+
+  // Cells are named by their lowest corner in finest-grid indices; a level-l cell spans `step`.
+  int step = 1 << levels;
+  std::vector<Eigen::Vector3i> cells;
+  for (int k = 0; k < grid.resolution; k += step)
+    for (int j = 0; j < grid.resolution; j += step)
+      for (int i = 0; i < grid.resolution; i += step) cells.emplace_back(i, j, k);
+  auto requestCorners = [&](const std::vector<Eigen::Vector3i>& list, int s) {
+    for (const auto& c : list)
+      for (int corner = 0; corner < 8; ++corner)
+        cache.request(c.x() + s * (corner & 1), c.y() + s * ((corner >> 1) & 1), c.z() + s * ((corner >> 2) & 1));
+    cache.evaluatePending();
+  };
+  auto cornerValues = [&](const Eigen::Vector3i& c, int s, float out[8]) {
+    for (int corner = 0; corner < 8; ++corner)
+      out[corner] = cache.value(c.x() + s * (corner & 1), c.y() + s * ((corner >> 1) & 1), c.z() + s * ((corner >> 2) & 1));
+  };
+  requestCorners(cells, step);
+
+  float v[8];
+  while (step > 1) {
+    // Keep the cells the surface may cross, then split each into its 8 children.
+    const float reach = options.lipschitzBound * std::sqrt(3.0f) * grid.cellSize() * static_cast<float>(step);
+    std::vector<Eigen::Vector3i> children;
+    const int half = step / 2;
+    for (const auto& c : cells) {
+      cornerValues(c, step, v);
+      float farthest = 0;
+      bool below = false, above = false;
+      for (float x : v) {
+        farthest = std::max(farthest, std::abs(x - options.isoLevel));
+        (x < options.isoLevel ? below : above) = true;
+      }
+      if (!(below && above) && farthest > reach) continue;
+      for (int child = 0; child < 8; ++child)
+        children.emplace_back(c.x() + half * (child & 1), c.y() + half * ((child >> 1) & 1), c.z() + half * ((child >> 2) & 1));
+    }
+    cells = std::move(children);
+    step = half;
+    requestCorners(cells, step);
+  }
+
+  // Same cell order as the dense loop (k, then j, then i), so vertex and triangle order match too.
+  std::sort(cells.begin(), cells.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return std::make_tuple(a.z(), a.y(), a.x()) < std::make_tuple(b.z(), b.y(), b.x());
+  });
+  MarchingCubesPolygonizer polygonizer(grid, options.isoLevel);
+  for (const auto& c : cells) {
+    cornerValues(c, 1, v);
+    if (polygonizer.addCell(c.x(), c.y(), c.z(), v)) ++local.surfaceCells;
+  }
+  if (stats) *stats = local;
+  return polygonizer.finish();
+}
+
+}  // namespace dtf

@@ -1,0 +1,110 @@
+#include "core/io/gt_file.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <fstream>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+
+namespace dtf {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+std::vector<double> numbers(const json& o, const char* key, size_t n, const std::string& where) {
+  if (!o.contains(key)) throw InputError(where, std::string("missing field \"") + key + "\"");
+  const json& a = o[key];
+  if (!a.is_array() || a.size() != n)
+    throw InputError(where + " field " + key, "must be an array of " + std::to_string(n) + " numbers");
+  std::vector<double> v;
+  for (const json& x : a) {
+    if (!x.is_number()) throw InputError(where + " field " + key, "must be an array of " + std::to_string(n) + " numbers");
+    v.push_back(x.get<double>());
+    if (!std::isfinite(v.back())) throw InputError(where + " field " + key, "has a non-finite value");
+  }
+  return v;
+}
+
+GtObject objectFromJson(const json& o, const std::string& where) {
+  if (!o.is_object()) throw InputError(where, "must be a JSON object");
+  GtObject g;
+  if (!o.contains("category") || !o["category"].is_string())
+    throw InputError(where, "missing string field \"category\"");
+  auto category = categoryFromName(o["category"].get<std::string>());
+  if (!category || *category == Category::Distractor)
+    throw InputError(where + " field category", "unknown category \"" + o["category"].get<std::string>() +
+                                                    "\" (bottle, bowl, camera, can, laptop, mug)");
+  g.category = *category;
+  std::vector<double> r = numbers(o, "R", 9, where), t = numbers(o, "t", 3, where), s = numbers(o, "size", 3, where);
+  for (int i = 0; i < 9; ++i) g.pose.R(i / 3, i % 3) = r[i];
+  double orthoError = (g.pose.R.transpose() * g.pose.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orthoError > 1e-3 || g.pose.R.determinant() < 0)
+    throw InputError(where + " field R", "is not a rotation (|R^T R - I| = " + std::to_string(orthoError) +
+                                             ", det = " + std::to_string(g.pose.R.determinant()) + ")");
+  g.pose.t = Eigen::Vector3d(t[0], t[1], t[2]);
+  g.pose.size = Eigen::Vector3d(s[0], s[1], s[2]);
+  if (g.pose.size.minCoeff() <= 0) throw InputError(where + " field size", "extents must be positive");
+  if (o.contains("handle_visible")) {
+    if (!o["handle_visible"].is_boolean()) throw InputError(where + " field handle_visible", "must be true or false");
+    g.handleVisible = o["handle_visible"].get<bool>();
+  }
+  if (o.contains("instance_id")) {
+    if (!o["instance_id"].is_number_integer()) throw InputError(where + " field instance_id", "must be an integer");
+    g.instanceId = o["instance_id"].get<int>();
+  }
+  if (o.contains("model")) {
+    if (!o["model"].is_string()) throw InputError(where + " field model", "must be a string");
+    g.model = o["model"].get<std::string>();
+  }
+  if (o.contains("params")) g.params = o["params"];
+  return g;
+}
+}  // namespace
+
+std::vector<GtObject> gtObjectsFromJson(const json& j, const std::string& where) {
+  if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
+    throw InputError(where, "expected {\"objects\": [...]}");
+  std::vector<GtObject> objects;
+  for (size_t i = 0; i < j["objects"].size(); ++i)
+    objects.push_back(objectFromJson(j["objects"][i], where + " object " + std::to_string(i)));
+  return objects;
+}
+
+std::vector<GtObject> readGtFile(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), fs::exists(file) ? "cannot be opened for reading" : "file not found");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError(file.string(), std::string("not valid JSON: ") + e.what());
+  }
+  return gtObjectsFromJson(j, file.string());
+}
+
+json gtObjectsToJson(const std::vector<GtObject>& objects) {
+  json list = json::array();
+  for (const GtObject& g : objects) {
+    json o;
+    o["category"] = categoryName(g.category);
+    std::vector<double> r;
+    for (int i = 0; i < 9; ++i) r.push_back(g.pose.R(i / 3, i % 3));
+    o["R"] = r;
+    o["t"] = {g.pose.t.x(), g.pose.t.y(), g.pose.t.z()};
+    o["size"] = {g.pose.size.x(), g.pose.size.y(), g.pose.size.z()};
+    o["handle_visible"] = g.handleVisible;
+    if (g.instanceId >= 0) o["instance_id"] = g.instanceId;
+    if (!g.model.empty()) o["model"] = g.model;
+    if (!g.params.is_null()) o["params"] = g.params;
+    list.push_back(o);
+  }
+  return json{{"objects", list}};
+}
+
+void writeGtFile(const fs::path& file, const std::vector<GtObject>& objects) {
+  writeBytesAtomically(file, gtObjectsToJson(objects).dump(1) + "\n");
+}
+
+}  // namespace dtf

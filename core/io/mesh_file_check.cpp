@@ -1,0 +1,102 @@
+#include "core/io/mesh_file_check.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "core/common/error.h"
+
+namespace dtf::detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+int plyTypeBytes(const std::string& type) {
+  static const std::map<std::string, int> kBytes = {
+      {"char", 1},  {"int8", 1},   {"uchar", 1},  {"uint8", 1},  {"short", 2},   {"int16", 2},   {"ushort", 2},
+      {"uint16", 2}, {"int", 4},   {"int32", 4},  {"uint", 4},   {"uint32", 4},  {"float", 4},   {"float32", 4},
+      {"double", 8}, {"float64", 8}};
+  auto it = kBytes.find(type);
+  return it == kBytes.end() ? -1 : it->second;
+}
+
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  long long minBytes = 0;  // per item, lists counted with their smallest plausible length
+};
+
+void checkPly(const fs::path& file, uintmax_t fileBytes) {
+  const std::string where = file.string();
+  std::ifstream in(file, std::ios::binary);
+  std::string line, format;
+  if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) throw InputError(where, "not a PLY file (no 'ply' magic line)");
+  std::vector<PlyElement> elements;
+  bool ended = false;
+  for (int lineNo = 2; std::getline(in, line); ++lineNo) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream f(line);
+    std::string key;
+    f >> key;
+    const std::string at = where + ": header line " + std::to_string(lineNo);
+    if (key == "end_header") {
+      ended = true;
+      break;
+    } else if (key == "format") {
+      f >> format;
+    } else if (key == "element") {
+      PlyElement e;
+      if (!(f >> e.name >> e.count) || e.count < 0) throw InputError(at, "malformed element line '" + line + "'");
+      elements.push_back(e);
+    } else if (key == "property") {
+      if (elements.empty()) throw InputError(at, "property before any element");
+      std::string type, itemType, name;
+      f >> type;
+      if (type == "list") {
+        f >> type >> itemType >> name;
+        if (plyTypeBytes(type) < 0 || plyTypeBytes(itemType) < 0) throw InputError(at, "unknown list type in '" + line + "'");
+        int minItems = (name == "vertex_indices" || name == "vertex_index") ? 3 : 0;
+        elements.back().minBytes += plyTypeBytes(type) + minItems * plyTypeBytes(itemType);
+      } else {
+        if (plyTypeBytes(type) < 0) throw InputError(at, "unknown property type '" + type + "'");
+        elements.back().minBytes += plyTypeBytes(type);
+      }
+    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
+      throw InputError(at, "unexpected header keyword '" + key + "'");
+    }
+    if (lineNo > 10000) break;
+  }
+  if (!ended) throw InputError(where, "PLY header has no end_header (truncated or not a PLY file)");
+  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    throw InputError(where, "unknown PLY format '" + format + "'");
+  const uintmax_t headerBytes = static_cast<uintmax_t>(in.tellg());
+  if (format == "ascii") {
+    long long needed = 0, lines = 0;
+    for (const PlyElement& e : elements) needed += e.count;
+    while (lines < needed && std::getline(in, line))
+      if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
+    if (lines < needed)
+      throw InputError(where, "truncated: the header declares " + std::to_string(needed) + " data lines, the file has " +
+                                  std::to_string(lines));
+    return;
+  }
+  long double needed = 0;  // long double: a hostile count must not overflow the comparison
+  for (const PlyElement& e : elements) needed += static_cast<long double>(e.count) * e.minBytes;
+  if (needed > static_cast<long double>(fileBytes - headerBytes))
+    throw InputError(where, "truncated: the header declares at least " + std::to_string(static_cast<long long>(needed)) +
+                                " bytes of data, the file has " + std::to_string(fileBytes - headerBytes));
+}
+}  // namespace
+
+void checkMeshFileBeforeReading(const fs::path& file, const std::string& ext) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw InputError(file.string(), "file not found");
+  if (!fs::is_regular_file(file, ec)) throw InputError(file.string(), "not a regular file");
+  uintmax_t bytes = fs::file_size(file, ec);
+  if (ec) throw InputError(file.string(), "cannot be read: " + ec.message());
+  if (bytes == 0) throw InputError(file.string(), "empty file (0 bytes)");
+  if (ext == ".ply") checkPly(file, bytes);
+}
+
+}  // namespace dtf::detail

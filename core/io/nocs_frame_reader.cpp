@@ -1,0 +1,144 @@
+#include "core/io/nocs_frame_reader.h"
+
+#include <algorithm>
+#include <array>
+#include <set>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/error.h"
+#include "core/io/coord_map.h"
+#include "core/io/depth_encoding.h"
+#include "core/io/gt_file.h"
+#include "core/io/image_file.h"
+#include "core/io/intrinsics_file.h"
+
+namespace dtf {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
+
+cv::Mat readColor(const std::string& file) {
+  cv::Mat raw = readImageFile(file);
+  if (raw.depth() != CV_8U)
+    throw InputError(file, "colour image must be 8-bit, got " + std::string(raw.depth() == CV_16U ? "16-bit" : "non-8-bit"));
+  cv::Mat bgr;
+  if (raw.channels() == 3) bgr = raw;
+  else if (raw.channels() == 4) cv::cvtColor(raw, bgr, cv::COLOR_BGRA2BGR);
+  else if (raw.channels() == 1) cv::cvtColor(raw, bgr, cv::COLOR_GRAY2BGR);
+  else throw InputError(file, "colour image has " + std::to_string(raw.channels()) + " channels");
+  return bgr;
+}
+
+cv::Mat readMask(const std::string& file) {
+  cv::Mat raw = readImageFile(file);
+  if (raw.depth() != CV_8U) throw InputError(file, "mask must be 8-bit (instance id per pixel, 255 = background)");
+  if (raw.channels() == 1) return raw;
+  if (raw.channels() < 3) throw InputError(file, "mask has " + std::to_string(raw.channels()) + " channels");
+  cv::Mat channel;
+  cv::extractChannel(raw, channel, 2);  // what the NOCS loader takes: imread(...)[:, :, 2]
+  return channel;
+}
+
+void requireSameSize(const cv::Mat& reference, const cv::Mat& m, const std::string& referenceFile, const std::string& file) {
+  if (m.size() != reference.size())
+    throw InputError(file, "is " + sizeText(m) + " but " + fs::path(referenceFile).filename().string() + " is " +
+                               sizeText(reference));
+}
+
+// Every mask id must be described by meta.txt; meta ids without pixels are only recorded.
+void checkMaskAgainstMeta(RgbdFrame& frame, const std::string& maskFile, const std::string& metaFile) {
+  std::array<bool, 256> present{};
+  for (int v = 0; v < frame.mask.rows; ++v) {
+    const uint8_t* row = frame.mask.ptr<uint8_t>(v);
+    for (int u = 0; u < frame.mask.cols; ++u) present[row[u]] = true;
+  }
+  for (int id = 0; id < 255; ++id)
+    if (present[id] && !frame.metaFor(id))
+      throw InputError(maskFile, "instance id " + std::to_string(id) + " has pixels but no line in " +
+                                     fs::path(metaFile).filename().string());
+  for (const MetaEntry& e : frame.meta)
+    if (!present[e.instanceId]) frame.instancesWithoutPixels.push_back(e.instanceId);
+}
+
+void resolveIntrinsics(RgbdFrame& frame, const std::string& depthFile, DepthEncoding encoding) {
+  fs::path folder = fs::path(frame.prefix).parent_path();
+  fs::path file = findIntrinsicsFile(folder);
+  if (!file.empty()) {
+    frame.intrinsics = readIntrinsicsFile(file);
+    frame.intrinsicsSource = {IntrinsicsSource::Kind::File, file};
+    if (frame.intrinsics.width != frame.colorBgr.cols || frame.intrinsics.height != frame.colorBgr.rows)
+      throw InputError(file.string(), "is for " + std::to_string(frame.intrinsics.width) + "x" +
+                                          std::to_string(frame.intrinsics.height) + " images but " + frame.prefix +
+                                          " is " + sizeText(frame.colorBgr));
+    return;
+  }
+  bool camera = encoding == DepthEncoding::ThreeChannel;
+  frame.intrinsics = camera ? CameraIntrinsics::camera25() : CameraIntrinsics::real275();
+  frame.intrinsicsSource = {camera ? IntrinsicsSource::Kind::Camera25Default : IntrinsicsSource::Kind::Real275Default, {}};
+  if (frame.colorBgr.cols != frame.intrinsics.width || frame.colorBgr.rows != frame.intrinsics.height)
+    throw InputError(depthFile, "no intrinsics.json in " + (folder.empty() ? std::string(".") : folder.string()) +
+                                    " or above, and the images are " + sizeText(frame.colorBgr) +
+                                    ", not the 640x480 of the NOCS default cameras: write an intrinsics.json "
+                                    "{\"fx\", \"fy\", \"cx\", \"cy\", \"width\", \"height\"}");
+}
+}  // namespace
+
+RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& options) {
+  RgbdFrame frame;
+  frame.prefix = prefix;
+  const std::string colorFile = prefix + "_color.png", depthFile = prefix + "_depth.png",
+                    maskFile = prefix + "_mask.png", coordFile = prefix + "_coord.png",
+                    metaFile = prefix + "_meta.txt", gtFile = prefix + "_gt.json";
+
+  frame.colorBgr = readColor(colorFile);
+  cv::Mat rawDepth = readImageFile(depthFile);
+  DepthEncoding encoding = detectDepthEncoding(rawDepth, depthFile);
+  frame.depthMm = decodeDepthMm(rawDepth, depthFile);
+  requireSameSize(frame.colorBgr, frame.depthMm, colorFile, depthFile);
+  resolveIntrinsics(frame, depthFile, encoding);
+  if (!options.annotations) return frame;
+
+  frame.mask = readMask(maskFile);
+  requireSameSize(frame.colorBgr, frame.mask, colorFile, maskFile);
+  frame.meta = readMetaFile(metaFile);
+  checkMaskAgainstMeta(frame, maskFile, metaFile);
+
+  if (fs::exists(coordFile)) {
+    cv::Mat rawCoord = readImageFile(coordFile);
+    requireSameSize(frame.colorBgr, rawCoord, colorFile, coordFile);
+    frame.coord = decodeCoordMap(rawCoord, frame.mask, coordFile);
+  }
+  if (fs::exists(gtFile)) {
+    frame.gt = readGtFile(gtFile);
+    for (size_t i = 0; i < frame.gt->size(); ++i) {
+      int id = (*frame.gt)[i].instanceId;
+      if (id < 0) continue;
+      const std::string where = gtFile + " object " + std::to_string(i);
+      const MetaEntry* entry = frame.metaFor(id);
+      if (!entry) throw InputError(where, "instance_id " + std::to_string(id) + " is not in " + fs::path(metaFile).filename().string());
+      if (entry->category != (*frame.gt)[i].category)
+        throw InputError(where, "category " + categoryName((*frame.gt)[i].category) + " but " +
+                                    fs::path(metaFile).filename().string() + " says " + categoryName(entry->category));
+    }
+  }
+  return frame;
+}
+
+std::vector<std::string> listNocsFrames(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "not a folder");
+  const std::string suffix = "_color.png";
+  std::vector<std::string> prefixes;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    std::string name = entry.path().filename().string();
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      prefixes.push_back((dir / name.substr(0, name.size() - suffix.size())).string());
+  }
+  if (ec) throw InputError(dir.string(), "cannot list the folder: " + ec.message());
+  std::sort(prefixes.begin(), prefixes.end());
+  return prefixes;
+}
+
+}  // namespace dtf

@@ -1,0 +1,102 @@
+#include "core/nets/detector_config.h"
+
+#include <fstream>
+#include <functional>
+#include <map>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+
+namespace dtf::nets {
+namespace {
+
+// One table of (name, reader, writer) so that parsing and writing can never disagree.
+struct Field {
+  std::function<void(const nlohmann::json&, DetectorConfig&, const std::string&)> read;
+  std::function<nlohmann::json(const DetectorConfig&)> write;
+};
+
+template <typename T>
+Field field(T DetectorConfig::*member, double lo, double hi) {
+  return {[member, lo, hi](const nlohmann::json& v, DetectorConfig& c, const std::string& where) {
+            if (!v.is_number()) throw InputError(where, "must be a number");
+            if constexpr (std::is_integral_v<T>) {
+              if (!v.is_number_integer()) throw InputError(where, "must be an integer");
+            }
+            double x = v.get<double>();
+            if (x < lo || x > hi)
+              throw InputError(where, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                                          v.dump());
+            c.*member = v.get<T>();
+          },
+          [member](const DetectorConfig& c) { return nlohmann::json(c.*member); }};
+}
+
+const std::map<std::string, Field>& fields() {
+  static const std::map<std::string, Field> table = {
+      {"inputWidth", field(&DetectorConfig::inputWidth, 32, 4096)},
+      {"inputHeight", field(&DetectorConfig::inputHeight, 32, 4096)},
+      {"baseWidth", field(&DetectorConfig::baseWidth, 2, 256)},
+      {"codeSize", field(&DetectorConfig::codeSize, 1, 1024)},
+      {"depthMeanM", field(&DetectorConfig::depthMeanM, 0.0, 100.0)},
+      {"depthStdM", field(&DetectorConfig::depthStdM, 1e-3, 100.0)},
+      {"weightCode", field(&DetectorConfig::weightCode, 0.0, 1e6)},
+      {"weightSeg", field(&DetectorConfig::weightSeg, 0.0, 1e6)},
+      {"weightHeatmap", field(&DetectorConfig::weightHeatmap, 0.0, 1e6)},
+      {"gaussianMinOverlap", field(&DetectorConfig::gaussianMinOverlap, 0.05, 0.99)},
+      {"steps", field(&DetectorConfig::steps, 1, 1e8)},
+      {"batchSize", field(&DetectorConfig::batchSize, 1, 4096)},
+      {"learningRate", field(&DetectorConfig::learningRate, 0.0, 10.0)},
+      {"learningRateFinalFactor", field(&DetectorConfig::learningRateFinalFactor, 0.0, 1.0)},
+      {"colorJitter", field(&DetectorConfig::colorJitter, 0.0, 1.0)},
+      {"seed", field(&DetectorConfig::seed, 0, 2147483647.0)},
+      {"logEvery", field(&DetectorConfig::logEvery, 1, 1e8)},
+      {"checkpointEvery", field(&DetectorConfig::checkpointEvery, 1, 1e8)},
+      {"topK", field(&DetectorConfig::topK, 1, 10000)},
+      {"scoreThreshold", field(&DetectorConfig::scoreThreshold, 0.0, 1.0)},
+      {"minDistancePx", field(&DetectorConfig::minDistancePx, 0.0, 1e4)},
+      {"maskThreshold", field(&DetectorConfig::maskThreshold, 0.0, 1.0)},
+  };
+  return table;
+}
+
+}  // namespace
+
+DetectorConfig detectorConfigFromJson(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw InputError(where, "the detector config must be a JSON object");
+  DetectorConfig c;
+  for (const auto& [key, value] : j.items()) {
+    if (!key.empty() && key[0] == '_') continue;  // "_comment" and friends
+    auto it = fields().find(key);
+    if (it == fields().end()) throw InputError(where, "unknown field '" + key + "'");
+    it->second.read(value, c, where + " field '" + key + "'");
+  }
+  // The encoder has three stride-2 stages and the heads run at stride 4: sizes must divide by 8.
+  if (c.inputWidth % 8 != 0 || c.inputHeight % 8 != 0)
+    throw InputError(where, "inputWidth and inputHeight must be multiples of 8");
+  return c;
+}
+
+nlohmann::json detectorConfigToJson(const DetectorConfig& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, f] : fields()) j[key] = f.write(c);
+  return j;
+}
+
+DetectorConfig readDetectorConfig(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "cannot open the detector config");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), std::string("not valid JSON: ") + e.what());
+  }
+  return detectorConfigFromJson(j, file.string());
+}
+
+void writeDetectorConfig(const std::filesystem::path& file, const DetectorConfig& c) {
+  writeBytesAtomically(file, detectorConfigToJson(c).dump(2) + "\n");
+}
+
+}  // namespace dtf::nets

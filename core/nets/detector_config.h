@@ -1,0 +1,53 @@
+// Hyper-parameters of the RGB-D detector (network size, input resolution, loss weights, training
+// schedule, peak extraction), read from a JSON file so that every shipped model carries the
+// settings that produced it (training input: assets/detector/train_config.json; a model folder
+// keeps its resolved copy, detector_config.json, beside the weights).
+#pragma once
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace dtf::nets {
+
+struct DetectorConfig {
+  // Network. The frame is resized to inputWidth x inputHeight (640x480 -> 320x240 by default);
+  // the heads run at output stride 4 of that input.
+  int inputWidth = 320;
+  int inputHeight = 240;
+  int baseWidth = 16;  // encoder widths w, 2w, 4w per stream
+  int codeSize = 64;   // channels of the deformation-feature map V (= the field's code size)
+  double depthMeanM = 0.8, depthStdM = 0.4;  // depth normalisation (metres)
+
+  // Loss weights: the paper's {v, seg, k} = {5, 1, 1}.
+  double weightCode = 5.0, weightSeg = 1.0, weightHeatmap = 1.0;
+  double gaussianMinOverlap = 0.7;  // CenterNet's radius rule
+
+  // Training.
+  int steps = 2000;
+  int batchSize = 8;
+  double learningRate = 2e-3;
+  double learningRateFinalFactor = 0.1;  // cosine decay to this fraction of learningRate
+  double colorJitter = 0.15;             // per-channel gain and offset amplitude
+  int seed = 1;
+  int logEvery = 20;
+  int checkpointEvery = 200;
+
+  // Peak extraction and masks.
+  int topK = 64;
+  double scoreThreshold = 0.3;
+  double minDistancePx = 10.0;  // in full-resolution pixels; 0 turns the suppression off
+  double maskThreshold = 0.5;
+
+  int outputStride() const { return 4; }
+  int outputWidth() const { return inputWidth / outputStride(); }
+  int outputHeight() const { return inputHeight / outputStride(); }
+};
+
+// Throws InputError naming `where` and the field on a wrong type or an out-of-range value.
+// Fields that are absent keep their defaults; unknown fields are an error (typos must not pass).
+DetectorConfig detectorConfigFromJson(const nlohmann::json& j, const std::string& where);
+nlohmann::json detectorConfigToJson(const DetectorConfig& c);
+DetectorConfig readDetectorConfig(const std::filesystem::path& file);
+void writeDetectorConfig(const std::filesystem::path& file, const DetectorConfig& c);
+
+}  // namespace dtf::nets

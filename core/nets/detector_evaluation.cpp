@@ -1,0 +1,123 @@
+#include "core/nets/detector_evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "core/io/nocs_frame_reader.h"
+
+namespace dtf::nets {
+
+double vocAveragePrecision(std::vector<std::pair<float, bool>> scoredHits, int numGt) {
+  if (numGt <= 0) return 0;
+  std::stable_sort(scoredHits.begin(), scoredHits.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<double> recall{0}, precision{0};
+  int tp = 0;
+  for (size_t i = 0; i < scoredHits.size(); ++i) {
+    tp += scoredHits[i].second ? 1 : 0;
+    recall.push_back(double(tp) / numGt);
+    precision.push_back(double(tp) / double(i + 1));
+  }
+  recall.push_back(1);
+  precision.push_back(0);
+  for (size_t i = precision.size() - 1; i > 0; --i) precision[i - 1] = std::max(precision[i - 1], precision[i]);
+  double ap = 0;
+  for (size_t i = 1; i < recall.size(); ++i)
+    if (recall[i] != recall[i - 1]) ap += (recall[i] - recall[i - 1]) * precision[i];
+  return ap;
+}
+
+nlohmann::json DetectorEvaluation::toJson() const {
+  nlohmann::json j;
+  nlohmann::json perCategory = nlohmann::json::object();
+  double apSum = 0, iouSum = 0, errSum = 0, normSum = 0;
+  int iouCats = 0, codeCats = 0;
+  for (int i = 0; i < 6; ++i) {
+    const auto& s = categories[i];
+    nlohmann::json c = {{"ground_truths", s.groundTruths}, {"detections", s.detections}, {"hits", s.hits},
+                        {"ap", s.ap}};
+    c["mean_mask_iou"] = s.hits ? nlohmann::json(s.meanMaskIou) : nlohmann::json(nullptr);
+    c["code_count"] = s.codeCount;
+    c["mean_code_error_l2"] = s.codeCount ? nlohmann::json(s.meanCodeError) : nlohmann::json(nullptr);
+    c["mean_reference_code_norm"] = s.codeCount ? nlohmann::json(s.meanReferenceNorm) : nlohmann::json(nullptr);
+    perCategory[categoryName(kCategories[i])] = c;
+    apSum += s.ap;
+    if (s.hits) iouSum += s.meanMaskIou, ++iouCats;
+    if (s.codeCount) errSum += s.meanCodeError, normSum += s.meanReferenceNorm, ++codeCats;
+  }
+  j["categories"] = perCategory;
+  j["mean"] = {{"ap", apSum / 6},
+               {"mean_mask_iou", iouCats ? nlohmann::json(iouSum / iouCats) : nlohmann::json(nullptr)},
+               {"mean_code_error_l2", codeCats ? nlohmann::json(errSum / codeCats) : nlohmann::json(nullptr)},
+               {"mean_reference_code_norm", codeCats ? nlohmann::json(normSum / codeCats) : nlohmann::json(nullptr)}};
+  j["frames"] = frames;
+  j["ms_per_frame"] = msPerFrame;
+  j["network_ms_per_frame"] = networkMsPerFrame;
+  j["hit_rule"] = "peak centre inside an unmatched ground-truth mask of its category; VOC all-point AP";
+  return j;
+}
+
+DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem::path& sceneDir,
+                                    const FieldCodeTable* referenceCodes, int maxFrames,
+                                    const std::function<void(int, int)>& onFrame) {
+  DetectorEvaluation eval;
+  auto prefixes = listNocsFrames(sceneDir);
+  if (maxFrames > 0 && static_cast<int>(prefixes.size()) > maxFrames) prefixes.resize(maxFrames);
+  std::vector<std::vector<std::pair<float, bool>>> scored(6);
+  std::vector<double> iouSum(6, 0), errSum(6, 0), normSum(6, 0);
+  double totalMs = 0, networkMs = 0;
+  for (size_t f = 0; f < prefixes.size(); ++f) {
+    RgbdFrame frame = readNocsFrame(prefixes[f]);
+    DetectionTiming timing;
+    auto dets = model.detect(frame.colorBgr, frame.depthMm, &timing);
+    totalMs += timing.networkMs + timing.decodeMs;
+    networkMs += timing.networkMs;
+    for (const MetaEntry& e : frame.meta)
+      if (e.category != Category::Distractor && cv::countNonZero(frame.mask == e.instanceId) > 0)
+        ++eval.categories[categoryIndex(e.category)].groundTruths;
+    std::sort(dets.begin(), dets.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
+    std::vector<int> hitIds;
+    for (const Detection& d : dets) {
+      const int ci = categoryIndex(d.category);
+      auto& stats = eval.categories[ci];
+      ++stats.detections;
+      const int u = static_cast<int>(std::lround(d.centerPx.x)), v = static_cast<int>(std::lround(d.centerPx.y));
+      bool hit = false;
+      if (u >= 0 && v >= 0 && u < frame.mask.cols && v < frame.mask.rows) {
+        const int id = frame.mask.at<uint8_t>(v, u);
+        const MetaEntry* meta = id != 255 ? frame.metaFor(id) : nullptr;
+        if (meta && meta->category == d.category && std::find(hitIds.begin(), hitIds.end(), id) == hitIds.end()) {
+          hit = true;
+          hitIds.push_back(id);
+          ++stats.hits;
+          cv::Mat gt = frame.mask == id;
+          const double inter = cv::countNonZero(gt & d.mask), uni = cv::countNonZero(gt | d.mask);
+          iouSum[ci] += uni > 0 ? inter / uni : 0;
+          if (referenceCodes)
+            if (const auto* ref = referenceCodes->find(meta->model); ref && ref->size() == d.code.size()) {
+              double e2 = 0, n2 = 0;
+              for (size_t c = 0; c < ref->size(); ++c)
+                e2 += (d.code[c] - (*ref)[c]) * (d.code[c] - (*ref)[c]), n2 += (*ref)[c] * (*ref)[c];
+              errSum[ci] += std::sqrt(e2);
+              normSum[ci] += std::sqrt(n2);
+              ++stats.codeCount;
+            }
+        }
+      }
+      scored[ci].emplace_back(d.score, hit);
+    }
+    ++eval.frames;
+    if (onFrame) onFrame(static_cast<int>(f + 1), static_cast<int>(prefixes.size()));
+  }
+  for (int i = 0; i < 6; ++i) {
+    auto& s = eval.categories[i];
+    s.ap = vocAveragePrecision(scored[i], s.groundTruths);
+    if (s.hits) s.meanMaskIou = iouSum[i] / s.hits;
+    if (s.codeCount) s.meanCodeError = errSum[i] / s.codeCount, s.meanReferenceNorm = normSum[i] / s.codeCount;
+  }
+  if (eval.frames) eval.msPerFrame = totalMs / eval.frames, eval.networkMsPerFrame = networkMs / eval.frames;
+  return eval;
+}
+
+}  // namespace dtf::nets

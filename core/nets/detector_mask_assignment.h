@@ -1,0 +1,19 @@
+// How the detector's one foreground mask S becomes one mask per peak. Rule:
+//   1. split the foreground into 8-connected components;
+//   2. a component that contains peaks is divided among them by nearest peak (image distance),
+//      so touching objects split along the bisector of their centres;
+//   3. a component with no peak joins the nearest peak when it comes within maxGapPx of it
+//      (a peak that landed just off its object, or an object cut in two by an occluder), and is
+//      dropped otherwise (foreground with no detected object).
+// Pixels of no peak are -1.
+#pragma once
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace dtf::nets {
+
+// foreground: CV_8UC1, non-zero = object. peaks: pixel positions in the same image.
+// Returns CV_32SC1 labels: index into peaks, or -1.
+cv::Mat assignForegroundToPeaks(const cv::Mat& foreground, const std::vector<cv::Point2d>& peaks, double maxGapPx);
+
+}  // namespace dtf::nets

@@ -1,0 +1,95 @@
+#include "core/nets/detector_model.h"
+
+#include <chrono>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/error.h"
+#include "core/nets/detector_dataset.h"
+#include "core/nets/detector_mask_assignment.h"
+#include "core/nets/detector_peaks.h"
+#include "core/nets/detector_trainer.h"
+
+namespace dtf::nets {
+namespace {
+const char* kConfigName = "detector_config.json";
+const char* kWeightsName = "detector.pt";
+double msSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize) {
+  torch::NoGradGuard noGrad;
+  const double cell = double(fullSize.width) / config.outputWidth();  // full-res pixels per grid cell
+  PeakOptions po;
+  po.topK = config.topK;
+  po.scoreThreshold = config.scoreThreshold;
+  po.minDistance = config.minDistancePx / cell;
+  auto peaks = extractPeaks(torch::sigmoid(out.heatmapLogits[0]), po);
+
+  // Foreground at full resolution (bilinear), then one mask per peak.
+  auto seg = out.segmentation()[0][0].to(torch::kCPU, torch::kFloat).contiguous();
+  cv::Mat segInput(static_cast<int>(seg.size(0)), static_cast<int>(seg.size(1)), CV_32FC1, seg.data_ptr<float>());
+  cv::Mat segFull;
+  cv::resize(segInput, segFull, fullSize, 0, 0, cv::INTER_LINEAR);
+  cv::Mat foreground = segFull > config.maskThreshold;
+
+  const double sx = double(fullSize.width) / config.outputWidth(), sy = double(fullSize.height) / config.outputHeight();
+  std::vector<cv::Point2d> centers;
+  for (const auto& p : peaks) centers.emplace_back((p.x + 0.5) * sx - 0.5, (p.y + 0.5) * sy - 0.5);
+  cv::Mat labels = assignForegroundToPeaks(foreground, centers, 2 * cell);
+
+  auto codes = out.codes[0].to(torch::kCPU, torch::kFloat).contiguous();
+  auto ca = codes.accessor<float, 3>();
+  std::vector<Detection> dets;
+  for (size_t k = 0; k < peaks.size(); ++k) {
+    Detection d;
+    d.category = kCategories[peaks[k].categoryIndex];
+    d.score = peaks[k].score;
+    d.centerPx = centers[k];
+    for (int64_t c = 0; c < codes.size(0); ++c) d.code.push_back(ca[c][peaks[k].y][peaks[k].x]);
+    d.mask = labels == static_cast<int>(k);
+    dets.push_back(std::move(d));
+  }
+  return dets;
+}
+
+DetectorModel::DetectorModel(const DetectorConfig& c, torch::Device d) : config(c), net(DetectorNet(c)), device(d) {
+  net->to(device);
+  net->eval();
+}
+
+DetectorModel DetectorModel::load(const std::filesystem::path& dir, torch::Device device) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir.string(), "not a detector model folder");
+  DetectorModel m(readDetectorConfig(dir / kConfigName), device);
+  loadDetectorWeights(m.net, dir / kWeightsName, device);
+  m.net->eval();
+  return m;
+}
+
+void DetectorModel::save(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  writeDetectorConfig(dir / kConfigName, config);
+  saveDetectorWeights(net, dir / kWeightsName);
+}
+
+std::vector<Detection> DetectorModel::detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing) {
+  if (colorBgr.type() != CV_8UC3 || depthMm.type() != CV_16UC1 || colorBgr.size() != depthMm.size())
+    throw std::invalid_argument("detect: colour must be 8-bit BGR and depth 16-bit millimetres of the same size");
+  torch::NoGradGuard noGrad;
+  auto t0 = std::chrono::steady_clock::now();
+  const cv::Size input(config.inputWidth, config.inputHeight);
+  cv::Mat color, depth;
+  cv::resize(colorBgr, color, input, 0, 0, cv::INTER_AREA);
+  cv::resize(depthMm, depth, input, 0, 0, cv::INTER_NEAREST);
+  DetectorOutput out = net->forward(colorInput(color).unsqueeze(0).to(device),
+                                    depthInput(depth, config).unsqueeze(0).to(device));
+  if (device.is_cuda()) torch::cuda::synchronize();
+  if (timing) timing->networkMs = msSince(t0);
+  auto t1 = std::chrono::steady_clock::now();
+  auto dets = decodeDetections(out, config, colorBgr.size());
+  if (timing) timing->decodeMs = msSince(t1);
+  return dets;
+}
+
+}  // namespace dtf::nets

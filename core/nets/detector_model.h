@@ -1,0 +1,50 @@
+// A trained detector ready to run on frames: its config, its network, and the decoding of the
+// network's output into objects (peaks -> category, score, centre pixel, code v, instance mask).
+// A model folder holds detector_config.json (with the code size of the field it was trained
+// against) and detector.pt (the weights).
+#pragma once
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/common/category.h"
+#include "core/nets/detector_config.h"
+#include "core/nets/detector_network.h"
+
+namespace dtf::nets {
+
+struct Detection {
+  Category category = Category::Bottle;
+  float score = 0;
+  cv::Point2d centerPx;     // the peak, in the frame's full-resolution pixels
+  std::vector<float> code;  // V at the peak (the object's deformation code v)
+  cv::Mat mask;             // CV_8UC1 0/255 at the frame's full resolution (may be all zero)
+};
+
+struct DetectionTiming {
+  double networkMs = 0, decodeMs = 0;  // the forward pass; peaks and masks
+};
+
+// The peaks of one frame's output (batch item 0) as detections with masks at fullSize; the
+// mask rule is assignForegroundToPeaks (detector_mask_assignment.h) with a gap of two grid cells.
+std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize);
+
+class DetectorModel {
+ public:
+  DetectorModel(const DetectorConfig& config, torch::Device device);  // untrained weights
+  // Throws InputError naming the file when the folder lacks a config or weights that fit it.
+  static DetectorModel load(const std::filesystem::path& dir, torch::Device device);
+  // Writes detector_config.json and detector.pt atomically into dir (created if needed).
+  void save(const std::filesystem::path& dir);
+
+  // colorBgr CV_8UC3 and depthMm CV_16UC1 of the same size, any size (resized to the input).
+  std::vector<Detection> detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing = nullptr);
+
+  DetectorConfig config;
+  DetectorNet net{nullptr};
+  torch::Device device;
+};
+
+}  // namespace dtf::nets

@@ -1,0 +1,139 @@
+#include "core/nets/detector_network.h"
+
+#include "core/common/category.h"
+
+namespace dtf::nets {
+namespace {
+thread_local MacCounter* activeCounter = nullptr;
+namespace F = torch::nn::functional;
+}  // namespace
+
+MacCounter::MacCounter() : previous_(activeCounter) { activeCounter = this; }
+MacCounter::~MacCounter() { activeCounter = previous_; }
+void MacCounter::add(int64_t n) {
+  if (activeCounter) activeCounter->macs_ += n;
+}
+
+CountedConvImpl::CountedConvImpl(int in, int out, int kernel, int stride, bool bias)
+    : macsPerOutputPixel_(int64_t(in) * out * kernel * kernel) {
+  conv = register_module(
+      "conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, kernel).stride(stride).padding(kernel / 2).bias(bias)));
+}
+
+torch::Tensor CountedConvImpl::forward(const torch::Tensor& x) {
+  torch::Tensor y = conv->forward(x);
+  MacCounter::add(macsPerOutputPixel_ * y.size(0) * y.size(2) * y.size(3));
+  return y;
+}
+
+ConvBnReluImpl::ConvBnReluImpl(int in, int out, int stride) {
+  conv_ = register_module("conv", CountedConv(in, out, 3, stride, false));
+  bn_ = register_module("bn", torch::nn::BatchNorm2d(out));
+}
+
+torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) { return torch::relu(bn_->forward(conv_->forward(x))); }
+
+WAdaInImpl::WAdaInImpl(int channels) : channels_(channels) {
+  statsMap_ = register_module("statsMap", torch::nn::Linear(2 * channels, 2 * channels));
+  torch::NoGradGuard noGrad;
+  statsMap_->weight.copy_(torch::eye(2 * channels));
+  statsMap_->bias.zero_();
+  alpha_ = register_parameter("alpha", torch::zeros({channels}));
+}
+
+torch::Tensor WAdaInImpl::forward(const torch::Tensor& rgb, const torch::Tensor& depth) {
+  const double eps = 1e-5;
+  auto muR = rgb.mean({2, 3}, true);
+  auto sigmaR = (rgb.var({2, 3}, false, true) + eps).sqrt();
+  auto muD = depth.mean({2, 3});
+  auto logSigmaD = 0.5 * (depth.var({2, 3}, false) + eps).log();
+  auto target = statsMap_->forward(torch::cat({muD, logSigmaD}, 1));  // [B, 2C]
+  MacCounter::add(int64_t(rgb.size(0)) * 4 * channels_ * channels_);
+  auto mu = target.slice(1, 0, channels_).unsqueeze(-1).unsqueeze(-1);
+  auto sigma = target.slice(1, channels_, 2 * channels_).exp().unsqueeze(-1).unsqueeze(-1);
+  auto stylised = sigma * (rgb - muR) / sigmaR + mu;
+  auto a = torch::sigmoid(alpha_).view({1, channels_, 1, 1});
+  return (1 - a) * rgb + a * stylised;
+}
+
+torch::Tensor DetectorOutput::segmentation() const {
+  return torch::sigmoid(segGlobalLogits) * torch::sigmoid(segLocalLogits);
+}
+
+DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config) : codeSize_(config.codeSize) {
+  const int w = config.baseWidth;
+  const int widths[3] = {w, 2 * w, 4 * w};
+  int inRgb = 3, inDepth = 2;
+  for (int s = 0; s < 3; ++s) {
+    const std::string n = std::to_string(s);
+    rgb_.push_back(register_module("rgb" + n + "a", ConvBnRelu(inRgb, widths[s], 2)));
+    rgb_.push_back(register_module("rgb" + n + "b", ConvBnRelu(widths[s], widths[s], 1)));
+    depth_.push_back(register_module("depth" + n + "a", ConvBnRelu(inDepth, widths[s], 2)));
+    depth_.push_back(register_module("depth" + n + "b", ConvBnRelu(widths[s], widths[s], 1)));
+    fusion_.push_back(register_module("fusion" + n, WAdaIn(widths[s])));
+    inRgb = inDepth = widths[s];
+  }
+  // Upsampling stage: the stride-8 fused map (8w channels) x2, concatenated with the stride-4
+  // fused map (4w channels).
+  up1_ = register_module("up1", ConvBnRelu(8 * w + 4 * w, 4 * w, 1));
+  up2_ = register_module("up2", ConvBnRelu(4 * w, 4 * w, 1));
+  heatHidden_ = register_module("heatHidden", CountedConv(4 * w, 4 * w, 3, 1, true));
+  heatOut_ = register_module("heatOut", CountedConv(4 * w, kNumCategories, 1, 1, true));
+  segGlobal_ = register_module("segGlobal", CountedConv(4 * w, 1, 1, 1, true));
+  codeHidden_ = register_module("codeHidden", CountedConv(4 * w, 4 * w, 3, 1, true));
+  codeOut_ = register_module("codeOut", CountedConv(4 * w, config.codeSize, 1, 1, true));
+  segLocal_ = register_module("segLocal", CountedConv(4 * w, 1, 1, 1, true));
+  // CenterNet's prior: start every heatmap score near 0.1 so the focal loss is not swamped.
+  torch::NoGradGuard noGrad;
+  heatOut_->conv->bias.fill_(-2.19);
+}
+
+DetectorOutput DetectorNetImpl::forward(const torch::Tensor& color, const torch::Tensor& depth) {
+  torch::Tensor r = color, d = depth, fusedStride4;
+  for (int s = 0; s < 3; ++s) {
+    r = rgb_[2 * s + 1]->forward(rgb_[2 * s]->forward(r));
+    d = depth_[2 * s + 1]->forward(depth_[2 * s]->forward(d));
+    r = fusion_[s]->forward(r, d);
+    if (s == 1) fusedStride4 = torch::cat({r, d}, 1);
+  }
+  auto fused = torch::cat({r, d}, 1);
+  auto up = F::interpolate(fused, F::InterpolateFuncOptions()
+                                      .size(std::vector<int64_t>{fusedStride4.size(2), fusedStride4.size(3)})
+                                      .mode(torch::kBilinear)
+                                      .align_corners(false));
+  auto features = up2_->forward(up1_->forward(torch::cat({up, fusedStride4}, 1)));
+
+  const auto inputSize = std::vector<int64_t>{color.size(2), color.size(3)};
+  auto upsample = [&](const torch::Tensor& x) {
+    return F::interpolate(x, F::InterpolateFuncOptions().size(inputSize).mode(torch::kBilinear).align_corners(false));
+  };
+  DetectorOutput out;
+  auto heat = torch::relu(heatHidden_->forward(features));
+  out.heatmapLogits = heatOut_->forward(heat);
+  out.segGlobalLogits = upsample(segGlobal_->forward(heat));
+  auto code = torch::relu(codeHidden_->forward(features));
+  out.codes = codeOut_->forward(code);
+  out.segLocalLogits = upsample(segLocal_->forward(code));
+  return out;
+}
+
+int64_t countParameters(torch::nn::Module& module) {
+  int64_t n = 0;
+  for (const auto& p : module.parameters())
+    if (p.requires_grad()) n += p.numel();
+  return n;
+}
+
+int64_t measureDetectorFlops(DetectorNet& net, const DetectorConfig& config) {
+  torch::NoGradGuard noGrad;
+  bool wasTraining = net->is_training();
+  net->eval();
+  auto device = net->parameters().front().device();
+  MacCounter counter;
+  net->forward(torch::zeros({1, 3, config.inputHeight, config.inputWidth}, device),
+               torch::zeros({1, 2, config.inputHeight, config.inputWidth}, device));
+  net->train(wasTraining);
+  return 2 * counter.macs();
+}
+
+}  // namespace dtf::nets

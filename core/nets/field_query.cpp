@@ -1,0 +1,136 @@
+#include "core/nets/field_query.h"
+
+#include "core/common/error.h"
+#include "core/geometry/marching_cubes_dense.h"
+#include "core/geometry/marching_cubes_sparse.h"
+
+namespace dtf::nets {
+namespace {
+
+std::vector<float> row(const torch::Tensor& t, long i) {
+  torch::Tensor r = t[i].detach().to(torch::kCPU).contiguous();
+  return std::vector<float>(r.data_ptr<float>(), r.data_ptr<float>() + r.numel());
+}
+
+torch::Tensor codeTensor(const std::vector<float>& c, torch::Device device) {
+  return torch::tensor(c).reshape({1, static_cast<long>(c.size())}).to(device);
+}
+
+torch::Tensor pointTensor(const Eigen::Vector3f* p, size_t n, torch::Device device) {
+  // Eigen::Vector3f is three packed floats, so a vector of them is an [n, 3] float array.
+  return torch::from_blob(const_cast<float*>(p->data()), {static_cast<long>(n), 3}, torch::kFloat32).to(device);
+}
+
+template <typename F>
+void forEachBatch(size_t n, int batchSize, F&& f) {
+  for (size_t b = 0; b < n; b += static_cast<size_t>(batchSize)) f(b, std::min(n, b + static_cast<size_t>(batchSize)) - b);
+}
+
+}  // namespace
+
+FieldCode categoryTemplateCode(FieldModel& model, Category category) {
+  return {category, false, row(model.net->categoryCodes, categoryIndex(category)), {}};
+}
+
+FieldCode instanceFieldCode(FieldModel& model, int instance) {
+  Category c = model.categories.at(instance);
+  return {c, true, row(model.net->categoryCodes, categoryIndex(c)), row(model.net->deformCodes, instance)};
+}
+
+FieldCode instanceTemplateCode(FieldModel& model, int instance) {
+  return {model.categories.at(instance), false, row(model.net->templateCodes, instance), {}};
+}
+
+FieldCode interpolateCodes(const FieldCode& a, const FieldCode& b, float t) {
+  auto lerp = [t](std::vector<float> x, std::vector<float> y) {
+    size_t n = std::max(x.size(), y.size());
+    x.resize(n, 0.f);
+    y.resize(n, 0.f);
+    for (size_t i = 0; i < n; ++i) x[i] = (1 - t) * x[i] + t * y[i];
+    return x;
+  };
+  FieldCode c;
+  c.category = t < 0.5f ? a.category : b.category;
+  c.deformed = a.deformed || b.deformed;
+  c.templateCode = lerp(a.templateCode, b.templateCode);
+  if (c.deformed) c.deformCode = lerp(a.deformCode, b.deformCode);
+  return c;
+}
+
+std::vector<float> evaluateField(FieldModel& model, const FieldCode& code, const std::vector<Eigen::Vector3f>& points,
+                                 torch::Device device, int batchSize) {
+  torch::NoGradGuard noGrad;
+  model.net->to(device);
+  torch::Tensor g = codeTensor(code.templateCode, device);
+  torch::Tensor v = code.deformed ? codeTensor(code.deformCode, device) : torch::Tensor();
+  std::vector<float> out(points.size());
+  forEachBatch(points.size(), batchSize, [&](size_t start, size_t n) {
+    torch::Tensor p = pointTensor(points.data() + start, n, device);
+    torch::Tensor s = code.deformed ? model.net->deformedSdf(p, v, g).sdf : model.net->templateSdf(p, g);
+    s = s.to(torch::kCPU).contiguous();
+    std::copy(s.data_ptr<float>(), s.data_ptr<float>() + n, out.begin() + static_cast<long>(start));
+  });
+  return out;
+}
+
+BatchedField batchedField(FieldModel& model, const FieldCode& code, torch::Device device) {
+  return [&model, code, device](const std::vector<Eigen::Vector3f>& pts, std::vector<float>& sdf) {
+    sdf = evaluateField(model, code, pts, device);
+  };
+}
+
+std::vector<Eigen::Vector3f> templateCoordinates(FieldModel& model, const FieldCode& code,
+                                                 const std::vector<Eigen::Vector3f>& points, torch::Device device) {
+  if (!code.deformed) return points;
+  torch::NoGradGuard noGrad;
+  model.net->to(device);
+  torch::Tensor v = codeTensor(code.deformCode, device);
+  std::vector<Eigen::Vector3f> out(points.size());
+  forEachBatch(points.size(), 1 << 16, [&](size_t start, size_t n) {
+    torch::Tensor p = pointTensor(points.data() + start, n, device);
+    torch::Tensor q = (p + model.net->deformNet->forward(p, v).slice(1, 0, 3)).to(torch::kCPU).contiguous();
+    std::memcpy(out[start].data(), q.data_ptr<float>(), n * 3 * sizeof(float));
+  });
+  return out;
+}
+
+TriangleMesh extractFieldMesh(FieldModel& model, const FieldCode& code, const FieldMeshOptions& options,
+                              torch::Device device, MarchingCubesStats* stats) {
+  MarchingCubesGrid grid;
+  grid.resolution = options.resolution;
+  BatchedField field = batchedField(model, code, device);
+  if (!options.sparse) return marchingCubesDense(field, grid, 0.f, stats);
+  SparseMarchingCubesOptions sparse;
+  sparse.lipschitzBound = options.lipschitzBound;
+  return marchingCubesSparse(field, grid, sparse, stats);
+}
+
+nlohmann::json fieldCodeToJson(const FieldCode& code) {
+  nlohmann::json j{{"category", categoryName(code.category)}, {"deformed", code.deformed}, {"template_code", code.templateCode}};
+  if (code.deformed) j["deform_code"] = code.deformCode;
+  return j;
+}
+
+FieldCode fieldCodeFromJson(const nlohmann::json& j, const FieldModel& model, const std::string& where) {
+  FieldCode c;
+  try {
+    auto cat = categoryFromName(j.at("category").get<std::string>());
+    if (!cat || *cat == Category::Distractor) throw InputError(where, "unknown category '" + j.at("category").get<std::string>() + "'");
+    c.category = *cat;
+    c.deformed = j.value("deformed", false);
+    c.templateCode = j.at("template_code").get<std::vector<float>>();
+    if (c.deformed) c.deformCode = j.at("deform_code").get<std::vector<float>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where, std::string("not a field code: ") + e.what());
+  }
+  const FieldConfig& cfg = model.net->config;
+  if (static_cast<int>(c.templateCode.size()) != cfg.templateCodeDim)
+    throw InputError(where, "template_code has " + std::to_string(c.templateCode.size()) + " numbers, the model needs " +
+                                std::to_string(cfg.templateCodeDim));
+  if (c.deformed && static_cast<int>(c.deformCode.size()) != cfg.deformCodeDim)
+    throw InputError(where, "deform_code has " + std::to_string(c.deformCode.size()) + " numbers, the model needs " +
+                                std::to_string(cfg.deformCodeDim));
+  return c;
+}
+
+}  // namespace dtf::nets

@@ -1,0 +1,13 @@
+// The field's weights in a plain binary format that needs no libtorch to read (a shader or the
+// viewer can evaluate the MLPs itself); the layout is documented in field_weights_format.md.
+#pragma once
+#include <filesystem>
+
+#include "core/nets/field_model.h"
+
+namespace dtf::nets {
+
+// Atomic write of FILE.dtfw.
+void exportFieldWeights(FieldModel& model, const std::filesystem::path& file);
+
+}  // namespace dtf::nets

@@ -1,0 +1,41 @@
+#include "core/nets/pointnet_set_abstraction.h"
+
+#include "core/nets/pointnet_sampling.h"
+
+namespace dtf::nets {
+
+SetAbstractionImpl::SetAbstractionImpl(const SetAbstractionOptions& options) : options_(options) {
+  mlp_ = torch::nn::Sequential();
+  int64_t in = options.inChannels + 3;
+  for (int64_t w : options.widths) {
+    // Conv2d 1x1 over (group member, centroid) = the MLP shared by every point of every group.
+    mlp_->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(in, w, 1).bias(false)));
+    mlp_->push_back(torch::nn::BatchNorm2d(w));
+    mlp_->push_back(torch::nn::ReLU());
+    in = w;
+  }
+  register_module("mlp", mlp_);
+}
+
+SetAbstractionOutput SetAbstractionImpl::forward(const torch::Tensor& xyz, const torch::Tensor& features) {
+  const int64_t B = xyz.size(0);
+  torch::Tensor grouped;  // B x M x k x (3 + C)
+  torch::Tensor centres;
+  if (options_.centroids == 0) {
+    centres = torch::zeros({B, 1, 3}, xyz.options());
+    grouped = features.defined() ? torch::cat({xyz, features}, -1).unsqueeze(1) : xyz.unsqueeze(1);
+  } else {
+    torch::Tensor idx = farthestPointSample(xyz, options_.centroids);
+    centres = gatherPoints(xyz, idx);
+    torch::Tensor nbr = ballQuery(xyz, centres, options_.radius, options_.neighbours);
+    // Relative coordinates make the local feature translation-invariant (PointNet++'s grouping).
+    torch::Tensor rel = gatherPoints(xyz, nbr) - centres.unsqueeze(2);
+    grouped = features.defined() ? torch::cat({rel, gatherPoints(features, nbr)}, -1) : rel;
+  }
+  // B x (3 + C) x M x k for the 1x1 convolutions, then max over the group members.
+  torch::Tensor h = mlp_->forward(grouped.permute({0, 3, 1, 2}).contiguous());
+  torch::Tensor pooled = std::get<0>(h.max(3));  // B x C_out x M
+  return {centres, pooled.permute({0, 2, 1}).contiguous()};
+}
+
+}  // namespace dtf::nets

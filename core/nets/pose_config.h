@@ -1,0 +1,60 @@
+// Hyper-parameters of the pose regression network and its training, read from JSON
+// (assets/pose/*.json). Every training strategy of the paper (3.4) is a switch here so that the
+// ablation of its Table 3 is a set of configs, not code edits.
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "core/nets/pointnet_encoder.h"
+
+namespace dtf::nets {
+
+struct PoseStrategies {
+  bool poseChamfer = true;        // L_pose: Chamfer of model points under predicted vs true sRT
+  bool shapeInvariant = true;     // L_t-r through the frozen template network (needs a field)
+  bool viewpointSampling = true;  // extra partial clouds from a hemisphere of viewpoints
+  bool residual = true;           // s = s_res + mean size, t = t_res + mean of points (else direct)
+  bool useCodes = true;           // feed [g, v] to the heads (else a category one-hot only)
+  bool directLoss = true;         // L1 on R (y axis only for symmetric), t and size; not in the paper
+};
+
+struct PoseLossWeights {
+  double pose = 10.0;  // the paper's lambda_1
+  double tr = 2.0;     // the paper's lambda_2 (shape-invariant)
+  double rotation = 1.0, translation = 1.0, size = 1.0;  // the direct terms
+};
+
+struct PoseTrainingOptions {
+  int64_t steps = 3000;
+  int64_t batch = 32;
+  double learningRate = 1e-3;
+  double learningRateFinal = 1e-4;  // cosine decay from learningRate to this
+  int64_t modelPoints = 256;        // surface points per instance for L_pose
+  int64_t shapeInvariantPoints = 256;
+  int64_t viewsPerInstance = 12;    // viewpoint sampling: hemisphere views per training instance
+  double viewFraction = 0.3;        // share of each batch drawn from the viewpoint-sampled clouds
+  int64_t minPoints = 32;           // objects with fewer valid depth points are skipped
+  int64_t logEvery = 20;
+  int64_t checkpointEvery = 200;
+  uint64_t seed = 1;
+};
+
+struct PoseConfig {
+  int64_t points = 512;  // points per object fed to the encoder (resampled)
+  PointNetEncoderOptions encoder;
+  int64_t headWidth = 256;
+  PoseStrategies strategies;
+  PoseLossWeights weights;
+  PoseTrainingOptions training;
+  int64_t refineIterations = 0;  // default IR iterations at inference
+
+  nlohmann::json toJson() const;
+};
+
+// Missing keys keep their defaults; unknown keys and wrong types throw InputError naming `where`.
+PoseConfig poseConfigFromJson(const nlohmann::json& j, const std::string& where);
+PoseConfig readPoseConfig(const std::filesystem::path& file);
+
+}  // namespace dtf::nets

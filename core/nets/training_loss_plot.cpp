@@ -1,0 +1,57 @@
+#include "core/nets/training_loss_plot.h"
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+
+namespace dtf::nets {
+
+void writeLossCurvePng(const std::filesystem::path& file, const std::vector<LossSeries>& series,
+                       const std::string& title, int width, int height) {
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int left = 80, right = 20, top = 40, bottom = 50;
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const auto& s : series)
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (s.y[i] <= 0) continue;
+      xmin = std::min(xmin, s.x[i]);
+      xmax = std::max(xmax, s.x[i]);
+      ymin = std::min(ymin, std::log10(s.y[i]));
+      ymax = std::max(ymax, std::log10(s.y[i]));
+    }
+  if (xmin > xmax) xmin = 0, xmax = 1, ymin = -3, ymax = 0;
+  if (xmax - xmin < 1e-9) xmax = xmin + 1;
+  ymin = std::floor(ymin), ymax = std::ceil(ymax);
+  if (ymax - ymin < 1) ymax = ymin + 1;
+  auto px = [&](double x) { return left + static_cast<int>((x - xmin) / (xmax - xmin) * (width - left - right)); };
+  auto py = [&](double ly) { return top + static_cast<int>((ymax - ly) / (ymax - ymin) * (height - top - bottom)); };
+  const cv::Scalar axis(0, 0, 0), grid(220, 220, 220);
+  for (double e = ymin; e <= ymax + 1e-9; e += 1) {
+    cv::line(img, {left, py(e)}, {width - right, py(e)}, grid);
+    cv::putText(img, "1e" + std::to_string(static_cast<int>(e)), {8, py(e) + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
+  }
+  cv::rectangle(img, {left, top}, {width - right, height - bottom}, axis);
+  cv::putText(img, title, {left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, axis);
+  cv::putText(img, "step " + std::to_string(static_cast<long>(xmin)), {left, height - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
+  std::string xm = std::to_string(static_cast<long>(xmax));
+  cv::putText(img, xm, {width - right - 10 * static_cast<int>(xm.size()), height - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
+  const cv::Scalar colors[] = {{200, 80, 20}, {30, 30, 200}, {40, 160, 40}, {150, 40, 150}};
+  for (size_t k = 0; k < series.size(); ++k) {
+    const auto& s = series[k];
+    cv::Scalar c = colors[k % 4];
+    std::vector<cv::Point> pts;
+    for (size_t i = 0; i < s.x.size(); ++i)
+      if (s.y[i] > 0) pts.emplace_back(px(s.x[i]), py(std::log10(s.y[i])));
+    if (pts.size() > 1) cv::polylines(img, pts, false, c, 2, cv::LINE_AA);
+    cv::line(img, {width - right - 170, top + 20 + 20 * static_cast<int>(k)}, {width - right - 140, top + 20 + 20 * static_cast<int>(k)}, c, 2);
+    cv::putText(img, s.name, {width - right - 132, top + 25 + 20 * static_cast<int>(k)}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
+  }
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", img, png)) throw InputError(file.string(), "cannot encode the loss curve PNG");
+  writeBytesAtomically(file, std::string(png.begin(), png.end()));
+}
+
+}  // namespace dtf::nets

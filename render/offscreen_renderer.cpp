@@ -1,0 +1,166 @@
+#include "render/offscreen_renderer.h"
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "render/box_edges.h"
+#include "render/gl_api.h"
+#include "render/pinhole_projection.h"
+
+namespace dtf::render {
+namespace {
+
+void setColorOverride(ShaderProgram& program, const std::optional<Eigen::Vector3f>& color) {
+  program.set("useUniformColor", color ? 1 : 0);
+  program.set("uniformColor", color.value_or(Eigen::Vector3f::Zero()));
+}
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(int width, int height)
+    : targets_(std::make_unique<RenderTargets>(width, height)),
+      meshProgram_("mesh.vert.glsl", "mesh.frag.glsl"),
+      pointsProgram_("points.vert.glsl", "flat.frag.glsl"),
+      linesProgram_("lines.vert.glsl", "flat.frag.glsl", "lines.geom.glsl"),
+      unitBox_(boxEdges(Eigen::Vector3f::Ones())) {
+  CameraIntrinsics camera;
+  camera.width = width;
+  camera.height = height;
+  camera.cx = (width - 1) / 2.0;
+  camera.cy = (height - 1) / 2.0;
+  camera.fx = camera.fy = 0.9 * width;
+  setCamera(camera);
+}
+
+void OffscreenRenderer::resize(int width, int height) {
+  if (width == targets_->width() && height == targets_->height()) return;
+  targets_.reset();
+  targets_ = std::make_unique<RenderTargets>(width, height);
+}
+
+void OffscreenRenderer::setCamera(const CameraIntrinsics& camera, float nearMetres, float farMetres) {
+  projection_ = pinholeProjection(camera, nearMetres, farMetres);
+}
+
+void OffscreenRenderer::clear() {
+  targets_->bindAll();
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_SCISSOR_TEST);
+  const GLfloat color[4] = {background_.x(), background_.y(), background_.z(), 1.f};
+  const GLfloat zero[4] = {0.f, 0.f, 0.f, 0.f};
+  const GLint noId[4] = {-1, 0, 0, 0};
+  const GLfloat farDepth = 1.f;
+  gl::ClearBufferfv(GL_COLOR, kColorTarget, color);
+  gl::ClearBufferfv(GL_COLOR, kCameraZTarget, zero);
+  gl::ClearBufferiv(GL_COLOR, kIdTarget, noId);
+  gl::ClearBufferfv(GL_COLOR, kAttributeTarget, zero);
+  gl::ClearBufferfv(GL_DEPTH, 0, &farDepth);
+}
+
+void OffscreenRenderer::beginDraw() {
+  targets_->bindAll();
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_BLEND);
+  gl::Disable(GL_CULL_FACE);
+  gl::Disable(GL_SCISSOR_TEST);
+  gl::Enable(GL_PROGRAM_POINT_SIZE);
+  gl::PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+void OffscreenRenderer::drawMesh(GpuMesh& mesh, const Eigen::Matrix4f& modelToCamera, int id,
+                                 const MeshStyle& style) {
+  if (mesh.triangleCount() == 0) return;
+  beginDraw();
+  meshProgram_.use();
+  meshProgram_.set("modelToCamera", modelToCamera);
+  Eigen::Matrix3f normalToCamera = modelToCamera.topLeftCorner<3, 3>().inverse().transpose();
+  meshProgram_.set("normalToCamera", normalToCamera);
+  meshProgram_.set("projection", projection_);
+  meshProgram_.set("objectId", id);
+  meshProgram_.set("lit", style.lit ? 1 : 0);
+  setColorOverride(meshProgram_, style.color);
+  mesh.bindForDraw();
+  gl::DrawElements(GL_TRIANGLES, 3 * mesh.triangleCount(), GL_UNSIGNED_INT, nullptr);
+  gl::BindVertexArray(0);
+}
+
+void OffscreenRenderer::drawPoints(GpuPointCloud& cloud, const Eigen::Matrix4f& modelToCamera, float pointSizePx,
+                                   int id, const std::optional<Eigen::Vector3f>& color) {
+  if (cloud.size() == 0) return;
+  beginDraw();
+  pointsProgram_.use();
+  pointsProgram_.set("modelToCamera", modelToCamera);
+  pointsProgram_.set("projection", projection_);
+  pointsProgram_.set("pointSize", pointSizePx);
+  pointsProgram_.set("objectId", id);
+  pointsProgram_.set("roundPoints", pointSizePx > 2.5f ? 1 : 0);  // small sprites stay square
+  setColorOverride(pointsProgram_, color);
+  cloud.bindForDraw();
+  gl::DrawArrays(GL_POINTS, 0, cloud.size());
+  gl::BindVertexArray(0);
+}
+
+void OffscreenRenderer::drawLines(GpuLines& lines, const Eigen::Matrix4f& modelToCamera, float widthPx, int id,
+                                  const std::optional<Eigen::Vector3f>& color) {
+  if (lines.segmentCount() == 0) return;
+  beginDraw();
+  linesProgram_.use();
+  linesProgram_.set("modelToCamera", modelToCamera);
+  linesProgram_.set("projection", projection_);
+  linesProgram_.set("viewportSize", Eigen::Vector2f(targets_->width(), targets_->height()));
+  linesProgram_.set("lineWidth", widthPx);
+  linesProgram_.set("objectId", id);
+  linesProgram_.set("roundPoints", 0);
+  setColorOverride(linesProgram_, color);
+  lines.bindForDraw();
+  gl::DrawArrays(GL_LINES, 0, 2 * lines.segmentCount());
+  gl::BindVertexArray(0);
+}
+
+void OffscreenRenderer::drawBoxLines(const Eigen::Matrix4f& boxToCamera, const Eigen::Vector3f& size,
+                                     const Eigen::Vector3f& color, float widthPx, int id) {
+  Eigen::Matrix4f scaled = boxToCamera * Eigen::Affine3f(Eigen::Scaling(size)).matrix();
+  drawLines(unitBox_, scaled, widthPx, id, color);
+}
+
+cv::Mat OffscreenRenderer::readColor() {
+  cv::Mat image(targets_->height(), targets_->width(), CV_8UC3);
+  targets_->read(kColorTarget, GL_BGR, GL_UNSIGNED_BYTE, image.data);
+  cv::flip(image, image, 0);  // GL's row 0 is the bottom
+  return image;
+}
+
+cv::Mat OffscreenRenderer::readDepthMetres() {
+  cv::Mat image(targets_->height(), targets_->width(), CV_32F);
+  targets_->read(kCameraZTarget, GL_RED, GL_FLOAT, image.data);
+  cv::flip(image, image, 0);
+  return image;
+}
+
+cv::Mat OffscreenRenderer::readIds() {
+  cv::Mat image(targets_->height(), targets_->width(), CV_32S);
+  targets_->read(kIdTarget, GL_RED_INTEGER, GL_INT, image.data);
+  cv::flip(image, image, 0);
+  return image;
+}
+
+cv::Mat OffscreenRenderer::readAttribute() {
+  cv::Mat image(targets_->height(), targets_->width(), CV_32FC3);
+  targets_->read(kAttributeTarget, GL_RGB, GL_FLOAT, image.data);
+  cv::flip(image, image, 0);
+  return image;
+}
+
+void OffscreenRenderer::blitColorTo(unsigned framebuffer, int width, int height) {
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, targets_->framebuffer());
+  gl::ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  gl::BlitFramebuffer(0, 0, targets_->width(), targets_->height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  gl::Viewport(0, 0, width, height);
+}
+
+}  // namespace dtf::render

@@ -1,0 +1,41 @@
+// Renders scene views (core/data/scene_layout.h, scene_camera.h) with the project's offscreen
+// renderer: one pass fills colour (per-vertex lit colours baked by core/data/scene_shading.h),
+// camera-z depth, instance ids and the NOCS map (canonical coordinate + 0.5 as the mesh
+// attribute). GPU meshes of the catalog's models are uploaded once and reused for every frame;
+// only the per-vertex colours change between views.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "core/data/scene_camera.h"
+#include "core/data/scene_frame.h"
+#include "core/data/scene_layout.h"
+#include "render/offscreen_renderer.h"
+
+namespace dtf::render {
+
+class SceneRenderer {
+ public:
+  // Needs the GL context current for its whole life. The catalog must outlive the renderer.
+  SceneRenderer(const SceneCatalog& catalog, const CameraIntrinsics& intrinsics);
+  ~SceneRenderer();
+
+  // The layout to draw next (models from the catalog): computes the view-independent albedos.
+  void setLayout(const SceneLayout& layout);
+  // Renders `view` of the current layout (view.intrinsics must have the constructor's size).
+  SceneFrameImages render(const SceneView& view);
+
+ private:
+  GpuMesh& gpuMesh(const SceneObject& object);
+
+  const SceneCatalog& catalog_;
+  OffscreenRenderer renderer_;
+  std::vector<std::unique_ptr<GpuMesh>> instanceMeshes_, distractorMeshes_;
+  TriangleMesh tableMesh_, floorMesh_;
+  GpuMesh table_, floor_;
+  SceneLayout layout_;
+  std::vector<std::vector<Eigen::Vector3f>> objectAlbedo_;
+  std::vector<Eigen::Vector3f> tableAlbedo_, floorAlbedo_;
+};
+
+}  // namespace dtf::render
