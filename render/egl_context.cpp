@@ -29,7 +29,8 @@ class EglContext final : public GlContext {
     if (!eglInitialize(display_, &major, &minor)) throw GlUnavailable(eglErrorText("eglInitialize"));
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(OpenGL)");
 
-    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    // EGL_SURFACE_TYPE defaults to EGL_WINDOW_BIT, which no surfaceless config has.
+    const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count == 0)

@@ -1,5 +1,6 @@
 #include "render/gpu_mesh.h"
 
+#include <Eigen/Geometry>
 #include <stdexcept>
 
 #include "render/gl_api.h"

@@ -1,5 +1,6 @@
 #include "render/orbit_camera.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

@@ -7,6 +7,10 @@
 //                              "mask_pixels": N}, ...]}     (objects in descending score)
 //   RESULT_mask_K.png  beside it, one per object: 8-bit, 255 on the object, 0 elsewhere, the
 //                      frame's size (K is the object's index in "objects").
+// With a pose model (--pose, default assets/pose; off with --no-pose) each object also gets "R",
+// "t", "size" (the `dtf metrics` object format), a refined "code" and "pose_points"
+// (core/nets/pipeline_pose_stage.h); --refine N runs IR, --meshes DIR writes a .glb per object at
+// its pose, --boxes PNG draws predicted (red) and true (green) boxes.
 // Every file is written atomically. Later stages (pose, size, mesh) plug in as DetectionStages
 // (core/nets/detector_stage.h): see makeStages below.
 #include <iostream>
@@ -20,6 +24,9 @@
 #include "core/nets/detector_model.h"
 #include "core/nets/detector_overlay.h"
 #include "core/nets/detector_stage.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/pipeline_pose_stage.h"
+#include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
 
 namespace dtf::cli {
@@ -28,6 +35,10 @@ namespace {
 struct DetectArgs {
   std::string frame, out, model = "assets/detector", overlay, device = "cpu";
   int threads = 0;
+  // The pose stage (issue 7): on when the pose model folder exists (or is given).
+  std::string poseModel = "assets/pose", fieldModel = "assets/field", meshes, boxes;
+  int refine = 0;
+  bool noPose = false;
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
@@ -38,7 +49,43 @@ void writePng(const std::filesystem::path& file, const cv::Mat& image) {
 
 // Extension point: the stages that run after the detector, built from the command's options (the
 // pose stage adds its own option and appends itself here).
-std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs&) { return {}; }
+// The pose stage with the models it owns.
+class OwnedPoseStage : public nets::DetectionStage {
+ public:
+  OwnedPoseStage(const DetectArgs& a, torch::Device device)
+      : pose_(nets::loadPoseModel(a.poseModel, device)),
+        field_(nets::loadFieldModel(a.fieldModel, device)),
+        stage_(pose_, field_, options(a), a.meshes, a.boxes) {}
+  std::string name() const override { return stage_.name(); }
+  void run(const RgbdFrame& frame, const std::vector<nets::Detection>& detections, nlohmann::json& objects,
+           const std::string& resultPath) override {
+    stage_.run(frame, detections, objects, resultPath);
+  }
+
+ private:
+  static nets::PipelineOptions options(const DetectArgs& a) {
+    nets::PipelineOptions o;
+    o.refineIterations = a.refine;
+    return o;
+  }
+  nets::PoseNetwork pose_;
+  nets::FieldModel field_;
+  nets::PoseStage stage_;
+};
+
+std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs& a) {
+  std::vector<std::unique_ptr<nets::DetectionStage>> stages;
+  const bool havePose = std::filesystem::exists(std::filesystem::path(a.poseModel) / "pose_manifest.json");
+  if (a.noPose) return stages;
+  if (!havePose) {
+    if (a.refine > 0 || !a.meshes.empty() || !a.boxes.empty())
+      throw InputError(a.poseModel, "--refine, --meshes and --boxes need a trained pose model (pose_manifest.json) here");
+    std::cout << "note: no pose model in " << a.poseModel << ": detections only\n";
+    return stages;
+  }
+  stages.push_back(std::make_unique<OwnedPoseStage>(a, nets::parseDevice(a.device)));
+  return stages;
+}
 
 void runDetect(const DetectArgs& a) {
   nets::configureTorchThreads(a.threads);
@@ -85,6 +132,14 @@ void registerDetect(CLI::App& app) {
   cmd->add_option("--overlay", args->overlay, "also write a PNG with masks, peaks and categories drawn");
   cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--pose", args->poseModel, "pose model folder (adds R, t, size per object when it exists)")
+      ->capture_default_str();
+  cmd->add_option("--field", args->fieldModel, "field model folder (codes, refinement, meshes)")->capture_default_str();
+  cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
+      ->capture_default_str();
+  cmd->add_option("--meshes", args->meshes, "write each object's mesh at its pose as DIR/RESULT_object_K.glb");
+  cmd->add_option("--boxes", args->boxes, "write a PNG with predicted (red) and true (green, from PREFIX_gt.json) boxes");
+  cmd->add_flag("--no-pose", args->noPose, "detections only, even when a pose model exists");
   cmd->callback([args] { runDetect(*args); });
 }
 

@@ -4,17 +4,23 @@
 //             field's codes (with --field: training instances from its manifest, unseen ones by
 //             its auto-decoding on DIR/instances/<split>/*.sdf, cached in RESULT.codes.json),
 //             milliseconds per frame. See core/nets/detector_evaluation.h.
-// Extension point: a stage is one entry of stageRunners() (the pose issue adds the full pipeline).
+//   pipeline  the whole method (detector or --masks gt, pose, --refine N, meshes): the NOCS table in
+//             both IoU modes, Chamfer distance and FPS (core/nets/pipeline_evaluation.h).
+// Extension point: a stage is one entry of stageRunners().
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/nets/detector_evaluation.h"
 #include "core/nets/detector_reference_codes.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/pipeline_evaluation.h"
+#include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
 #include "core/nets/training_progress_bar.h"
 
@@ -24,6 +30,10 @@ namespace {
 struct EvalArgs {
   std::string data, split = "test", stage = "detector", out, detectorModel = "assets/detector", field, device = "cpu";
   int threads = 0, maxFrames = 0;
+  // The full pipeline (issue 7).
+  std::string poseModel = "assets/pose", masks = "detector";
+  int refine = 0;
+  bool noChamfer = false;
 };
 
 nlohmann::json evalDetectorStage(const EvalArgs& a) {
@@ -58,9 +68,45 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
   return j;
 }
 
+// The whole method on the split: detector (or ground-truth masks), pose regression, optional IR
+// refinement, meshes from the field; NOCS metrics in both IoU modes, Chamfer distance and FPS.
+nlohmann::json evalPipelineStage(const EvalArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  if (a.masks != "detector" && a.masks != "gt") throw InputError("--masks", "must be detector or gt, got '" + a.masks + "'");
+  const std::string fieldDir = a.field.empty() ? "assets/field" : a.field;
+  nets::FieldModel field = nets::loadFieldModel(fieldDir, device);
+  nets::PoseNetwork pose = nets::loadPoseModel(a.poseModel, device);
+  std::unique_ptr<nets::DetectorModel> detector;
+  if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(nets::DetectorModel::load(a.detectorModel, device));
+  nets::PipelineEvalOptions o;
+  o.pipeline.refineIterations = a.refine;
+  o.chamfer = !a.noChamfer;
+  o.maxFrames = a.maxFrames;
+  std::unique_ptr<nets::TrainingProgressBar> bar;
+  nets::PipelineEvaluation ev = nets::evaluatePipeline(detector.get(), pose, field, a.data, a.split, o, [&](int done, int total) {
+    if (!bar) bar = std::make_unique<nets::TrainingProgressBar>("eval pipeline", total, std::cout);
+    bar->update(done);
+  });
+  if (bar) bar->finish();
+  std::cout << ev.table();
+  nlohmann::json j = ev.toJson();
+  j["stage"] = "pipeline";
+  j["data"] = a.data;
+  j["split"] = a.split;
+  j["masks"] = a.masks;
+  j["refine_iterations"] = a.refine;
+  j["pose_model"] = a.poseModel;
+  j["field"] = fieldDir;
+  j["detector"] = a.masks == "detector" ? a.detectorModel : "";
+  j["threads"] = torch::get_num_threads();
+  j["device"] = a.device;
+  return j;
+}
+
 const std::map<std::string, std::function<nlohmann::json(const EvalArgs&)>>& stageRunners() {
   static const std::map<std::string, std::function<nlohmann::json(const EvalArgs&)>> runners = {
       {"detector", evalDetectorStage},
+      {"pipeline", evalPipelineStage},
   };
   return runners;
 }
@@ -83,11 +129,15 @@ void registerEval(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "evaluate a stage of the method on a data set split");
   cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>)")->required();
   cmd->add_option("--split", args->split, "scene split")->capture_default_str();
-  cmd->add_option("--stage", args->stage, "what to evaluate: detector")->capture_default_str();
+  cmd->add_option("--stage", args->stage, "what to evaluate: detector, or pipeline (the whole method)")->capture_default_str();
   cmd->add_option("--out", args->out, "result JSON")->required();
   cmd->add_option("--detector", args->detectorModel, "detector model folder")->capture_default_str();
   cmd->add_option("--field", args->field, "field model folder (reference codes for the code error)");
   cmd->add_option("--max-frames", args->maxFrames, "evaluate only the first N frames (0 = all)")->capture_default_str();
+  cmd->add_option("--pose", args->poseModel, "pose model folder (stage pipeline)")->capture_default_str();
+  cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
+  cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
+  cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
   cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
   cmd->callback([args] { runEval(*args); });

@@ -4,10 +4,13 @@
 //   eval        the shape benchmark of issue 5 -> FIELD.json and a table
 //   export      the weights in the plain .dtfw format (core/nets/field_weights_format.md)
 //   bench-mesh  mesh extraction time at 64^3 and 128^3, dense vs sparse, in one run
+//   pictures    templates, reconstructions beside the truth, an interpolation strip (PNG)
 #include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
@@ -17,6 +20,7 @@
 #include "core/nets/field_model_io.h"
 #include "core/nets/field_query.h"
 #include "core/nets/field_shape_benchmark.h"
+#include "core/nets/field_snapshot.h"
 #include "core/nets/field_weights_export.h"
 #include "core/nets/torch_runtime.h"
 #include "core/nets/training_progress_bar.h"
@@ -26,7 +30,7 @@ namespace {
 
 struct FieldArgs {
   std::string model, category, instance, code, interpolate, out, points, data, split = "test", from = "sdf";
-  std::string device = "cpu", viewDir;
+  std::string device = "cpu", viewDir, outDir = "screenshots", pair;
   int resolution = 64, threads = 0, maxPerCategory = 0, repeats = 3;
   float t = 0.5f;
   bool dense = false;
@@ -170,6 +174,73 @@ void runBenchMesh(const FieldArgs& a) {
     }
 }
 
+cv::Mat labelled(cv::Mat img, const std::string& text) {
+  cv::putText(img, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+  return img;
+}
+
+void writePng(const std::filesystem::path& file, const cv::Mat& img) {
+  std::vector<uchar> png;
+  cv::imencode(".png", img, png);
+  writeBytesAtomically(file, std::string(png.begin(), png.end()));
+  std::cout << "wrote " << file.string() << "\n";
+}
+
+void runPictures(const FieldArgs& a) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldModel model = nets::loadFieldModel(a.model, device);
+  const int size = 256;
+  const Eigen::Vector3f fieldColor(0.85f, 0.55f, 0.25f), truthColor(0.6f, 0.6f, 0.6f), templColor(0.3f, 0.7f, 0.3f);
+  std::filesystem::create_directories(a.outDir);
+  nets::FieldMeshOptions mo{a.resolution, true};
+  std::vector<cv::Mat> row;
+  for (Category c : kCategories)
+    row.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, nets::categoryTemplateCode(model, c), mo, device), size, templColor),
+                           "template " + categoryName(c)));
+  cv::Mat strip;
+  cv::hconcat(row, strip);
+  writePng(std::filesystem::path(a.outDir) / "field_templates.png", strip);
+  // Reconstructions of unseen test instances (code fitted from their SDF samples) over the truth.
+  std::vector<cv::Mat> top, bottom;
+  for (auto& s : nets::loadFieldShapes(a.data, a.split, 1)) {
+    TriangleMesh truth = readTriangleMesh(std::filesystem::path(a.data) / "instances" / a.split / (s.name + ".ply"));
+    nets::CodeFitResult fit = nets::fitCode(model, s.category, nets::FitTarget::DeformationCode,
+                                            nets::fitDataFromSdfSamples(s.samples), device);
+    top.push_back(labelled(nets::snapshotMesh(truth, size, truthColor), "truth " + s.name));
+    bottom.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, fit.code, mo, device), size, fieldColor),
+                              "field fit"));
+  }
+  cv::Mat t, b, grid;
+  cv::hconcat(top, t);
+  cv::hconcat(bottom, b);
+  cv::vconcat(std::vector<cv::Mat>{t, b}, grid);
+  writePng(std::filesystem::path(a.outDir) / "field_reconstructions.png", grid);
+  // Interpolation between two training instances (default: the first two mugs).
+  std::vector<int> ends;
+  if (!a.pair.empty()) {
+    auto comma = a.pair.find(',');
+    for (const std::string& n : {a.pair.substr(0, comma), a.pair.substr(comma + 1)}) {
+      int i = model.instanceIndex(n);
+      if (i < 0) throw InputError(a.model, "model has no instance '" + n + "'");
+      ends.push_back(i);
+    }
+  } else {
+    for (size_t i = 0; i < model.names.size() && ends.size() < 2; ++i)
+      if (model.categories[i] == Category::Mug) ends.push_back(static_cast<int>(i));
+  }
+  if (ends.size() < 2) throw InputError(a.model, "need two instances to interpolate (--pair A,B)");
+  std::vector<cv::Mat> steps;
+  for (int k = 0; k <= 5; ++k) {
+    float tk = k / 5.f;
+    nets::FieldCode code = nets::interpolateCodes(nets::instanceFieldCode(model, ends[0]), nets::instanceFieldCode(model, ends[1]), tk);
+    char label[32];
+    std::snprintf(label, sizeof label, "t = %.1f", tk);
+    steps.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, code, mo, device), size, fieldColor), label));
+  }
+  cv::hconcat(steps, strip);
+  writePng(std::filesystem::path(a.outDir) / "field_interpolation.png", strip);
+}
+
 void registerField(CLI::App& app) {
   auto a = std::make_shared<FieldArgs>();
   CLI::App* field = app.add_subcommand("field", "use a trained deformable template field");
@@ -220,6 +291,15 @@ void registerField(CLI::App& app) {
   bench->add_option("--category", a->category, "which category's first instance (default mug)");
   bench->add_option("--repeats", a->repeats, "runs per setting (the best is reported)");
   bench->callback([a] { runBenchMesh(*a); });
+
+  CLI::App* pics = field->add_subcommand("pictures", "templates, reconstructions, interpolation strip (PNG)");
+  common(pics);
+  pics->add_option("--data", a->data, "data set folder (reconstructions of its --split)")->required();
+  pics->add_option("--split", a->split, "instance split for the reconstructions");
+  pics->add_option("--res", a->resolution, "marching-cubes resolution");
+  pics->add_option("--pair", a->pair, "A,B: training instances to interpolate (default: the first two mugs)");
+  pics->add_option("--out-dir", a->outDir, "folder for the PNGs");
+  pics->callback([a] { runPictures(*a); });
 }
 
 }  // namespace

@@ -1,3 +1,34 @@
-// Temporary entry point until the viewer lands (issue 8 fills app/viewer).
-#include <cstdio>
-int main() { std::puts("dtf-viewer"); return 0; }
+// `dtf-viewer`: the interactive viewer (issue 8 grows it). With --headless (or without a display)
+// it renders offscreen and can write a screenshot.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/viewer/viewer_app.h"
+#include "core/common/error.h"
+
+int main(int argc, char** argv) {
+  dtf::viewer::ViewerOptions options;
+  std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
+  CLI::App app{"dtf-viewer: RGB-D frames, detections, boxes and deformable template fields"};
+  app.add_flag("--headless", options.headless, "Render offscreen (EGL, OSMesa fallback); no window");
+  app.add_option("--screenshot", options.screenshotPath, "Write the last frame to this PNG");
+  app.add_option("--size", size, "Window or picture size, WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--frames", options.frames, "Quit after N frames with status 0 (0: run until closed)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--frame", options.framePrefix, "A NOCS-layout frame to open, e.g. DIR/scenes/test/0000");
+  try {
+    app.parse(argc, argv);
+    dtf::viewer::parseSize(size, &options.width, &options.height);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "dtf-viewer: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    return dtf::viewer::ViewerApp(options).run();
+  } catch (const std::exception& e) {
+    std::cerr << "dtf-viewer: error: " << e.what() << "\n";
+    return 1;
+  }
+}

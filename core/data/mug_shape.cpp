@@ -18,9 +18,16 @@ struct MugSdf {
   RevolvedProfile envelope;  // the cup filled up to the rim
   std::vector<Eigen::Vector2f> handleCurve;
   float handleHalfWidth, handleRadius;
+  Eigen::Vector3f handleBoxCentre, handleBoxHalf;  // box around the handle tube
 
   float operator()(const Eigen::Vector3f& p, int* part) const {
     float dBody = body(p);
+    // The distance to the handle's box bounds the distance to the handle from below.
+    Eigen::Vector3f q = ((p - handleBoxCentre).cwiseAbs() - handleBoxHalf).cwiseMax(0.0f);
+    if (q.norm() >= dBody) {
+      if (part) *part = 0;
+      return dBody;
+    }
     float dHandle = sdf::ribbonTube(handleCurve, p, handleHalfWidth, handleRadius);
     if (dHandle < dBody + 0.02f) dHandle = std::max(dHandle, -envelope(p));  // only matters near the handle
     if (part) *part = dHandle < dBody ? 1 : 0;
@@ -91,7 +98,12 @@ MetricShape buildMug(const ShapeParams& params) {
     xMax = std::max(xMax, x);
   }
 
-  auto mug = std::make_shared<MugSdf>(MugSdf{RevolvedProfile(pts), RevolvedProfile(env), curve, flat, handleR});
+  Eigen::AlignedBox3f handleBox;
+  for (const auto& c : curve) handleBox.extend(Eigen::Vector3f(c.x(), c.y(), 0));
+  handleBox.min() -= Eigen::Vector3f(handleR, handleR, handleR + flat);
+  handleBox.max() += Eigen::Vector3f(handleR, handleR, handleR + flat);
+  auto mug = std::make_shared<MugSdf>(
+      MugSdf{RevolvedProfile(pts), RevolvedProfile(env), curve, flat, handleR, handleBox.center(), 0.5f * handleBox.sizes()});
   MetricShape shape;
   shape.bounds = mug->body.bounds();
   shape.bounds.extend(Eigen::Vector3f(xMax + handleR, yc, 0));

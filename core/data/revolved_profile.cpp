@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace dtf {
@@ -25,27 +26,61 @@ RevolvedProfile::RevolvedProfile(std::vector<Eigen::Vector2f> points) : points_(
       invLengthSq_.push_back(l2 > 0 ? 1.0f / l2 : 0.0f);
     }
   }
+  const int nBins = std::clamp(static_cast<int>(edges_.size() / 3), 1, 64);
+  binHeight_ = std::max((yMax_ - yMin_) / static_cast<float>(nBins), 1e-9f);
+  bins_.assign(nBins, {});
+  for (size_t i = 0; i < edges_.size(); ++i) {
+    float y0 = std::min(points_[i].y(), points_[i + 1].y()), y1 = std::max(points_[i].y(), points_[i + 1].y());
+    int b0 = std::clamp(static_cast<int>(std::floor((y0 - yMin_) / binHeight_)), 0, nBins - 1);
+    int b1 = std::clamp(static_cast<int>(std::floor((y1 - yMin_) / binHeight_)), 0, nBins - 1);
+    for (int b = b0; b <= b1; ++b) bins_[b].push_back(static_cast<int>(i));
+  }
+}
+
+float RevolvedProfile::segmentDistanceSq(int i, const Eigen::Vector2f& q) const {
+  const Eigen::Vector2f& a = points_[i];
+  const Eigen::Vector2f& e = edges_[i];
+  float wx = q.x() - a.x(), wy = q.y() - a.y();
+  float t = std::clamp((wx * e.x() + wy * e.y()) * invLengthSq_[i], 0.0f, 1.0f);
+  float dx = wx - e.x() * t, dy = wy - e.y() * t;
+  return dx * dx + dy * dy;
 }
 
 float RevolvedProfile::distance2d(const Eigen::Vector2f& q) const {
-  float best = std::numeric_limits<float>::max();
+  const int nBins = static_cast<int>(bins_.size());
+  const float fy = (q.y() - yMin_) / binHeight_;
+  const int home = std::clamp(static_cast<int>(std::floor(fy)), 0, nBins - 1);
+  // Crossing number of a ray from q towards +r: only segments spanning q.y can cross it. The
+  // closing segment lies on the axis (r = 0 <= q.r), so the ray never crosses it.
   bool inside = false;
-  const size_t n = edges_.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2f& a = points_[i];
-    const Eigen::Vector2f& e = edges_[i];
-    float wx = q.x() - a.x(), wy = q.y() - a.y();
-    float t = std::clamp((wx * e.x() + wy * e.y()) * invLengthSq_[i], 0.0f, 1.0f);
-    float dx = wx - e.x() * t, dy = wy - e.y() * t;
-    best = std::min(best, dx * dx + dy * dy);
-    // Crossing number of a ray from q towards +r.
-    const Eigen::Vector2f& b = points_[i + 1];
-    if ((a.y() > q.y()) != (b.y() > q.y())) {
-      float rCross = a.x() + (q.y() - a.y()) * e.x() / e.y();
-      if (q.x() < rCross) inside = !inside;
+  if (q.y() >= yMin_ && q.y() <= yMax_) {
+    for (int i : bins_[home]) {
+      const Eigen::Vector2f &a = points_[i], &b = points_[i + 1];
+      if ((a.y() > q.y()) != (b.y() > q.y())) {
+        float rCross = a.x() + (q.y() - a.y()) * edges_[i].x() / edges_[i].y();
+        if (q.x() < rCross) inside = !inside;
+      }
     }
   }
-  // The closing segment lies on the axis (r = 0 <= q.r), so a +r ray never crosses it.
+  float best = std::numeric_limits<float>::max();
+  for (int i : bins_[home]) best = std::min(best, segmentDistanceSq(i, q));
+  // The vertical gap to a bin only grows with its distance from home, so each side stops at the
+  // first bin that is too far.
+  bool lowOpen = true, highOpen = true;
+  for (int step = 1; lowOpen || highOpen; ++step) {
+    if (lowOpen) {
+      const int b = home - step;
+      const float gap = q.y() - (yMin_ + static_cast<float>(b + 1) * binHeight_);
+      if (b < 0 || (gap > 0 && gap * gap >= best)) lowOpen = false;
+      else for (int i : bins_[b]) best = std::min(best, segmentDistanceSq(i, q));
+    }
+    if (highOpen) {
+      const int b = home + step;
+      const float gap = (yMin_ + static_cast<float>(b) * binHeight_) - q.y();
+      if (b >= nBins || (gap > 0 && gap * gap >= best)) highOpen = false;
+      else for (int i : bins_[b]) best = std::min(best, segmentDistanceSq(i, q));
+    }
+  }
   float d = std::sqrt(best);
   return inside ? -d : d;
 }

@@ -31,6 +31,11 @@ class RevolvedProfile {
   std::vector<Eigen::Vector2f> edges_;      // points_[i+1] - points_[i]
   std::vector<float> invLengthSq_;          // 1 / |edge|^2
   float rMax_ = 0, yMin_ = 0, yMax_ = 0;
+  // Segments bucketed by height: the point's own bin gives its crossings, and the distance search
+  // widens bin by bin only while a bin could still hold a closer segment.
+  float binHeight_ = 1;
+  std::vector<std::vector<int>> bins_;
+  float segmentDistanceSq(int i, const Eigen::Vector2f& q) const;
 };
 
 }  // namespace dtf

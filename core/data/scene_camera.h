@@ -1,7 +1,7 @@
 // Where the camera of a scene view stands: on a hemisphere above the table, looking at the table
 // centre (with a small jitter), no roll, as the CAMERA25 renders. The ranges are:
 //   elevation 20-70 degrees above the table plane, azimuth 0-360 degrees,
-//   distance 0.5-1.2 m from the look-at point, raised to 2.2 x the layout radius when larger
+//   distance 0.45-1.0 m from the look-at point, raised to 2 x the layout radius when larger
 //   (so that even a spread-out layout of six objects mostly fits the 45-degree vertical field),
 //   look-at point: table centre + N(0, 3 cm) in x and z, 4 cm above the table,
 //   intrinsics: CAMERA25 (640 x 480, f 577.5) unless given.
@@ -15,8 +15,8 @@ namespace dtf {
 
 struct SceneCameraOptions {
   double minElevationDeg = 20.0, maxElevationDeg = 70.0;
-  double minDistanceM = 0.5, maxDistanceM = 1.2;
-  double layoutRadiusFactor = 2.2;
+  double minDistanceM = 0.45, maxDistanceM = 1.0;
+  double layoutRadiusFactor = 2.0;
   double lookAtJitterM = 0.03, lookAtHeightM = 0.04;
   CameraIntrinsics intrinsics = CameraIntrinsics::camera25();
 };

@@ -1,5 +1,6 @@
 #include "core/data/scene_distractor.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 

@@ -106,7 +106,7 @@ SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOpti
     t.colorA = hsvToRgb(h, s, v);
     t.colorB = hsvToRgb(h, s, 0.9f * v);
   }
-  t.grainFrequency = static_cast<float>(rng.uniform(6.0, 20.0));
+  t.grainFrequency = static_cast<float>(rng.uniform(20.0, 45.0));
   t.grainAngle = static_cast<float>(rng.uniform(0.0, M_PI));
   t.floorColor = hsvToRgb(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform(0.0, 0.3)),
                           static_cast<float>(rng.uniform(0.2, 0.5)));

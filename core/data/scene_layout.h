@@ -52,7 +52,7 @@ struct SceneObject {
 
 struct TableAppearance {
   Eigen::Vector3f colorA{0.55f, 0.4f, 0.25f}, colorB{0.4f, 0.28f, 0.16f};  // grain colours
-  float grainFrequency = 12.0f;  // stripes per metre along the grain
+  float grainFrequency = 30.0f;  // grain lines per metre across the boards
   float grainAngle = 0.0f;       // direction of the grain on the table (radians)
   Eigen::Vector3f floorColor{0.3f, 0.3f, 0.32f};
   std::uint64_t seed = 0;
@@ -78,7 +78,7 @@ struct SceneLayoutOptions {
   // Objects are placed uniformly in a disc of radius placementBaseM + placementPerObjectM * n
   // around the table centre (n = number of objects), retried up to 200 times each and dropped
   // when no free spot is found.
-  double placementBaseM = 0.08, placementPerObjectM = 0.05;
+  double placementBaseM = 0.06, placementPerObjectM = 0.035;
 };
 
 // Deterministic for a given catalog, options and RNG state. Throws InputError when the catalog

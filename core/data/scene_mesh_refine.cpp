@@ -1,5 +1,6 @@
 #include "core/data/scene_mesh_refine.h"
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <unordered_map>
 

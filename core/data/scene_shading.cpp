@@ -1,5 +1,6 @@
 #include "core/data/scene_shading.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,6 @@
 #include "core/data/scene_table.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -68,11 +69,12 @@ std::vector<Eigen::Vector3f> tableAlbedo(const TriangleMesh& table, const SceneL
   for (size_t i = 0; i < albedo.size(); ++i) {
     const Eigen::Vector3f& p = table.vertices[i];
     const float s = p.x() * ca + p.z() * sa, t = -p.x() * sa + p.z() * ca;
-    // Grain: stripes along the board, bent by low-frequency noise, with a fine fibre noise.
-    const float warp = 2.5f * valueNoise3(Eigen::Vector3f(2.0f * s, 6.0f * t, 0.0f), a.seed);
-    const float grain = 0.5f + 0.5f * std::sin(2.0f * float(M_PI) * a.grainFrequency * t + warp * 3.0f);
-    const float fibre = 0.9f + 0.2f * valueNoise3(Eigen::Vector3f(40.0f * t, 4.0f * s, 1.0f), a.seed ^ 0x9e37ull);
-    Eigen::Vector3f c = ((1.0f - grain * grain) * a.colorA + grain * grain * a.colorB) * fibre;
+    // Grain: fine lines across the boards (t), gently bent by noise along them (s), with fibres.
+    const float warp = 1.6f * valueNoise3(Eigen::Vector3f(1.5f * s, 4.0f * t, 0.0f), a.seed);
+    const float grain = 0.5f + 0.5f * std::sin(2.0f * float(M_PI) * a.grainFrequency * t + 6.0f * warp);
+    const float fibre = 0.92f + 0.16f * valueNoise3(Eigen::Vector3f(3.0f * s, 120.0f * t, 1.0f), a.seed ^ 0x9e37ull);
+    const float w = grain * grain * grain;
+    Eigen::Vector3f c = ((1.0f - w) * a.colorA + w * a.colorB) * fibre;
     if (p.y() > -1e-6f) {
       double shade = 1.0;
       for (const auto& sh : shadows) {

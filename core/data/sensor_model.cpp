@@ -1,5 +1,6 @@
 #include "core/data/sensor_model.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core/utility.hpp>

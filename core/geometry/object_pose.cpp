@@ -1,5 +1,7 @@
 #include "core/geometry/object_pose.h"
 
+#include <Eigen/LU>
+#include <Eigen/LU>
 #include <cmath>
 
 namespace dtf {

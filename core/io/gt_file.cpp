@@ -1,6 +1,6 @@
 #include "core/io/gt_file.h"
 
-#include <Eigen/LU>
+#include <Eigen/Dense>
 #include <cmath>
 #include <fstream>
 
@@ -39,16 +39,23 @@ GtObject objectFromJson(const json& o, const std::string& where) {
   g.category = *category;
   std::vector<double> r = numbers(o, "R", 9, where), t = numbers(o, "t", 3, where), s = numbers(o, "size", 3, where);
   for (int i = 0; i < 9; ++i) g.pose.R(i / 3, i % 3) = r[i];
+  // The same test (and clean-up) as the `dtf metrics` reader, so a gt.json that loads here also
+  // evaluates there: R must be a pure rotation to 1e-3, then it is snapped to the nearest one.
   double orthoError = (g.pose.R.transpose() * g.pose.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (orthoError > 1e-3 || g.pose.R.determinant() < 0)
-    throw InputError(where + " field R", "is not a rotation (|R^T R - I| = " + std::to_string(orthoError) +
-                                             ", det = " + std::to_string(g.pose.R.determinant()) + ")");
+  double det = g.pose.R.determinant();
+  if (orthoError > 1e-3 || std::abs(det - 1) > 1e-3)
+    throw InputError(where + " field R", "is not a rotation (max |R^T R - I| = " + std::to_string(orthoError) +
+                                             ", det = " + std::to_string(det) + "; the size carries the scale)");
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(g.pose.R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  g.pose.R = svd.matrixU() * svd.matrixV().transpose();
   g.pose.t = Eigen::Vector3d(t[0], t[1], t[2]);
   g.pose.size = Eigen::Vector3d(s[0], s[1], s[2]);
   if (g.pose.size.minCoeff() <= 0) throw InputError(where + " field size", "extents must be positive");
   if (o.contains("handle_visible")) {
     if (!o["handle_visible"].is_boolean()) throw InputError(where + " field handle_visible", "must be true or false");
     g.handleVisible = o["handle_visible"].get<bool>();
+  } else if (g.category == Category::Mug) {
+    throw InputError(where, "missing field \"handle_visible\" (required for mugs: it decides symmetry)");
   }
   if (o.contains("instance_id")) {
     if (!o["instance_id"].is_number_integer()) throw InputError(where + " field instance_id", "must be an integer");
@@ -101,6 +108,13 @@ json gtObjectsToJson(const std::vector<GtObject>& objects) {
     list.push_back(o);
   }
   return json{{"objects", list}};
+}
+
+EvalFrame evalFrameFromGt(const std::string& frameId, const std::vector<GtObject>& objects) {
+  EvalFrame frame;
+  frame.id = frameId;
+  for (const GtObject& g : objects) frame.objects.push_back(EvalObject{g.category, g.pose, g.handleVisible, 1.0});
+  return frame;
 }
 
 void writeGtFile(const fs::path& file, const std::vector<GtObject>& objects) {

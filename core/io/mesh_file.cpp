@@ -31,6 +31,7 @@ std::string meshExtension(const fs::path& file) {
 TriangleMesh readTriangleMesh(const fs::path& file) {
   const std::string ext = meshExtension(file);
   detail::checkMeshFileBeforeReading(file, ext);
+  detail::QuietOpenMesh quiet;
   OmMesh mesh;
   mesh.request_vertex_normals();
   mesh.request_vertex_colors();
@@ -43,12 +44,14 @@ TriangleMesh readTriangleMesh(const fs::path& file) {
 
 void writeTriangleMesh(const fs::path& file, const TriangleMesh& mesh) {
   const std::string ext = meshExtension(file);
+  detail::QuietOpenMesh quiet;
   OmMesh om;
   detail::toOpenMesh(mesh, om, file.string());
   OpenMesh::IO::Options opt;
   if (ext == ".ply") opt += OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::LSB;
   if (!mesh.normals.empty()) opt += OpenMesh::IO::Options::VertexNormal;
-  if (!mesh.colors.empty()) opt += OpenMesh::IO::Options::VertexColor;
+  // OpenMesh's OBJ writer has no vertex colours (it refuses the option), so OBJ files drop them.
+  if (!mesh.colors.empty() && ext == ".ply") opt += OpenMesh::IO::Options::VertexColor;
   // OpenMesh picks the writer from the extension, and the temporary name ends in .tmp, so the
   // mesh is written to memory first. Precision 9 round-trips floats through OBJ text.
   std::ostringstream out(std::ios::binary);

@@ -1,6 +1,7 @@
 // Triangle meshes on disk, through OpenMesh: PLY (written binary little-endian with float xyz,
-// optional float normals, uchar rgb) and Wavefront OBJ (text; normals as vn, colours as
-// "v x y z r g b"). The format follows the extension (.ply / .obj, any case).
+// optional float normals, uchar rgb) and Wavefront OBJ (text; normals as vn; vertex colours are
+// read from "v x y z r g b" lines but not written: OpenMesh's OBJ writer has none). The format
+// follows the extension (.ply / .obj, any case).
 #pragma once
 #include <filesystem>
 

@@ -25,6 +25,7 @@ void requirePly(const fs::path& file) {
 PointCloud readPointCloudPly(const fs::path& file) {
   requirePly(file);
   detail::checkMeshFileBeforeReading(file, ".ply");
+  detail::QuietOpenMesh quiet;
   OmMesh mesh;
   mesh.request_vertex_colors();
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexColor;
@@ -40,6 +41,7 @@ void writePointCloudPly(const fs::path& file, const PointCloud& cloud) {
   TriangleMesh asMesh;
   asMesh.vertices = cloud.points;
   asMesh.colors = cloud.colors;
+  detail::QuietOpenMesh quiet;
   OmMesh om;
   detail::toOpenMesh(asMesh, om, file.string());
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::LSB;

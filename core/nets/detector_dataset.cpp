@@ -1,5 +1,6 @@
 #include "core/nets/detector_dataset.h"
 
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>

@@ -5,28 +5,10 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "core/eval/voc_average_precision.h"
 #include "core/io/nocs_frame_reader.h"
 
 namespace dtf::nets {
-
-double vocAveragePrecision(std::vector<std::pair<float, bool>> scoredHits, int numGt) {
-  if (numGt <= 0) return 0;
-  std::stable_sort(scoredHits.begin(), scoredHits.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<double> recall{0}, precision{0};
-  int tp = 0;
-  for (size_t i = 0; i < scoredHits.size(); ++i) {
-    tp += scoredHits[i].second ? 1 : 0;
-    recall.push_back(double(tp) / numGt);
-    precision.push_back(double(tp) / double(i + 1));
-  }
-  recall.push_back(1);
-  precision.push_back(0);
-  for (size_t i = precision.size() - 1; i > 0; --i) precision[i - 1] = std::max(precision[i - 1], precision[i]);
-  double ap = 0;
-  for (size_t i = 1; i < recall.size(); ++i)
-    if (recall[i] != recall[i - 1]) ap += (recall[i] - recall[i - 1]) * precision[i];
-  return ap;
-}
 
 nlohmann::json DetectorEvaluation::toJson() const {
   nlohmann::json j;
@@ -64,7 +46,7 @@ DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem:
   DetectorEvaluation eval;
   auto prefixes = listNocsFrames(sceneDir);
   if (maxFrames > 0 && static_cast<int>(prefixes.size()) > maxFrames) prefixes.resize(maxFrames);
-  std::vector<std::vector<std::pair<float, bool>>> scored(6);
+  std::vector<std::vector<ScoredMatch>> scored(6);
   std::vector<double> iouSum(6, 0), errSum(6, 0), normSum(6, 0);
   double totalMs = 0, networkMs = 0;
   for (size_t f = 0; f < prefixes.size(); ++f) {
@@ -105,14 +87,14 @@ DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem:
             }
         }
       }
-      scored[ci].emplace_back(d.score, hit);
+      scored[ci].push_back({d.score, hit});
     }
     ++eval.frames;
     if (onFrame) onFrame(static_cast<int>(f + 1), static_cast<int>(prefixes.size()));
   }
   for (int i = 0; i < 6; ++i) {
     auto& s = eval.categories[i];
-    s.ap = vocAveragePrecision(scored[i], s.groundTruths);
+    s.ap = dtf::vocAveragePrecision(scored[i], static_cast<size_t>(s.groundTruths));
     if (s.hits) s.meanMaskIou = iouSum[i] / s.hits;
     if (s.codeCount) s.meanCodeError = errSum[i] / s.codeCount, s.meanReferenceNorm = normSum[i] / s.codeCount;
   }

@@ -1,5 +1,5 @@
 // `dtf eval --stage detector`: how well the detector finds objects, before any pose. Per category:
-//   AP   VOC all-point average precision of the peaks, where a peak is a hit when its centre pixel
+//   AP   VOC all-point average precision of the peaks (core/eval/voc_average_precision.h), where a peak is a hit when its centre pixel
 //        lies inside the mask of a ground-truth object of its category not already hit by a
 //        higher-scoring peak (frame by frame, peaks in descending score);
 //   mask IoU of each hit's instance mask against that object's mask (mean over hits);
@@ -16,10 +16,6 @@
 #include "core/nets/detector_model.h"
 
 namespace dtf::nets {
-
-// VOC all-point AP: detections sorted by descending score with hit flags, numGt ground truths.
-// 0 when numGt is 0. (core/eval has the project-wide one for poses; this is the same rule.)
-double vocAveragePrecision(std::vector<std::pair<float, bool>> scoredHits, int numGt);
 
 struct DetectorCategoryStats {
   int groundTruths = 0, detections = 0, hits = 0;

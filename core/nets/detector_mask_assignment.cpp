@@ -1,5 +1,6 @@
 #include "core/nets/detector_mask_assignment.h"
 
+#include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 

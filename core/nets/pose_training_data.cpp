@@ -7,6 +7,7 @@
 #include "core/common/error.h"
 #include "core/geometry/depth_back_projection.h"
 #include "core/geometry/surface_sampling.h"
+#include "core/data/instance_set.h"
 #include "core/io/mesh_file.h"
 #include "core/io/nocs_frame_reader.h"
 
@@ -60,6 +61,23 @@ std::vector<ViewInstance> loadViewInstances(const std::filesystem::path& dataDir
     v.name = s.instance;
     v.size = s.pose.size;
     v.canonicalMesh = readTriangleMesh(dataDir / "instances" / split / (s.instance + ".ply"));
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<ViewInstance> loadViewInstancesFromIndex(const std::filesystem::path& dataDir, const std::string& split,
+                                                     int maxPerCategory) {
+  std::vector<ViewInstance> out;
+  std::map<Category, int> perCategory;
+  for (const InstanceRecord& r : readInstanceIndex(dataDir)) {
+    if (splitName(r.split) != split) continue;
+    if (maxPerCategory > 0 && perCategory[r.category]++ >= maxPerCategory) continue;
+    ViewInstance v;
+    v.category = r.category;
+    v.name = r.name;
+    v.size = r.metricSize;
+    v.canonicalMesh = readTriangleMesh(r.meshFile);
     out.push_back(std::move(v));
   }
   return out;

@@ -30,6 +30,11 @@ std::vector<PoseTrainingSample> loadSceneSamples(const std::filesystem::path& da
 std::vector<ViewInstance> loadViewInstances(const std::filesystem::path& dataDir, const std::string& split,
                                             const std::vector<PoseTrainingSample>& samples);
 
+// Every instance of the split from DIR/instances/index.json (mesh and metric size): viewpoint
+// sampling needs no scenes. maxPerCategory > 0 keeps the first N of each category.
+std::vector<ViewInstance> loadViewInstancesFromIndex(const std::filesystem::path& dataDir, const std::string& split,
+                                                     int maxPerCategory = 0);
+
 // count uniform surface points of each mesh (canonical frame), keyed by instance name.
 std::map<std::string, std::vector<Eigen::Vector3f>> sampleModelPoints(const std::vector<ViewInstance>& instances,
                                                                        int count, uint32_t seed);

@@ -58,12 +58,23 @@ TEST(IoMeshFile, PlyIsBinaryLittleEndianWithFloatXyzAndUcharRgb) {
 
 TEST(IoMeshFile, ObjRoundTripWithinTextPrecision) {
   fs::path d = freshTestDir();
-  for (bool normals : {false, true}) {
-    TriangleMesh m = tetrahedron(normals, false);
-    m.vertices[1] = {0.1234567f, -3.3e-4f, 12.345678f};
-    writeTriangleMesh(d / "t.obj", m);
-    expectSameMesh(m, readTriangleMesh(d / "t.obj"), 1e-6f);
-  }
+  for (bool normals : {false, true})
+    for (bool colors : {false, true}) {
+      TriangleMesh m = tetrahedron(normals, colors);
+      m.vertices[1] = {0.1234567f, -3.3e-4f, 12.345678f};
+      writeTriangleMesh(d / "t.obj", m);
+      m.colors.clear();  // OBJ keeps no colours
+      expectSameMesh(m, readTriangleMesh(d / "t.obj"), 1e-6f);
+    }
+}
+
+TEST(IoMeshFile, ObjVertexColoursAreRead) {
+  fs::path d = freshTestDir();
+  dtf::test::writeAllBytes(d / "c.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
+  TriangleMesh m = readTriangleMesh(d / "c.obj");
+  ASSERT_EQ(m.colors.size(), 3u);
+  EXPECT_LT((m.colors[1] - Eigen::Vector3f(0, 1, 0)).norm(), 1e-6f);
+  EXPECT_EQ(m.triangles.at(0), Eigen::Vector3i(0, 1, 2));
 }
 
 TEST(IoMeshFile, NonManifoldTrianglesAreKeptByDuplicatingVertices) {
@@ -120,7 +131,7 @@ TEST(IoMeshFile, BadFilesAreRefusedWithTheFileNamed) {
   dtf::test::writeAllBytes(d / "cut.ply", good.substr(0, good.size() - 7));
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "cut.ply"), "cut.ply", "truncated");
   dtf::test::writeAllBytes(d / "cuthead.ply", good.substr(0, 40));
-  EXPECT_INPUT_ERROR(readTriangleMesh(d / "cuthead.ply"), "cuthead.ply", "end_header");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "cuthead.ply"), "cuthead.ply", "header");
   dtf::test::writeAllBytes(d / "text.ply", "hello, I am not a mesh\n");
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "text.ply"), "text.ply", "not a PLY");
   dtf::test::writeAllBytes(d / "huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\n"

@@ -1,11 +1,10 @@
 // The detector's pieces on constructed inputs: peak extraction, the fused segmentation and its
-// loss, Gaussian targets, keypoints on concave masks, the mask-to-peak rule, AP, and the config.
+// loss, Gaussian targets, keypoints on concave masks, the mask-to-peak rule, and the config.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/error.h"
-#include "core/nets/detector_evaluation.h"
 #include "core/nets/detector_losses.h"
 #include "core/nets/detector_mask_assignment.h"
 #include "core/nets/detector_peaks.h"
@@ -137,14 +136,6 @@ TEST(DetectorMasks, ForegroundIsSplitAmongPeaksByComponentAndDistance) {
   EXPECT_EQ(labels.at<int>(0, 0), -1);
   EXPECT_EQ(cv::countNonZero(labels == 0), 21 * 20);  // x = 10..30 (a tie at 30 goes to the first)
   EXPECT_EQ(cv::countNonZero(labels == -1), 60 * 100 - 40 * 20 - 100 - 9);
-}
-
-TEST(DetectorEvaluation, VocAveragePrecisionOnAKnownRanking) {
-  // Hits at ranks 1 and 3 of 3, 2 ground truths: precision 1 at recall 0.5, 2/3 at recall 1.
-  EXPECT_NEAR(vocAveragePrecision({{0.9f, true}, {0.8f, false}, {0.7f, true}}, 2), 0.5 + 0.5 * 2.0 / 3.0, 1e-12);
-  EXPECT_NEAR(vocAveragePrecision({{0.7f, true}, {0.9f, false}}, 4), 0.25 * 0.5, 1e-12);  // sorted by score first
-  EXPECT_EQ(vocAveragePrecision({}, 3), 0.0);
-  EXPECT_EQ(vocAveragePrecision({{0.5f, false}}, 0), 0.0);
 }
 
 TEST(DetectorConfig, RoundTripsAndRejectsTyposAndBadValues) {

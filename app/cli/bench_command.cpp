@@ -1,0 +1,123 @@
+// `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N]`: how fast
+// the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
+// runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
+// FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
+// time them per object. Medians over all runs. BENCH.json:
+//   {"fps_end_to_end":, "stages_ms": {"detector", "peaks", "pose_per_object", "code_inference_per_object",
+//    "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include "app/cli/command.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/io/nocs_frame_reader.h"
+#include "core/nets/detector_model.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/pipeline_estimator.h"
+#include "core/nets/pose_model_io.h"
+#include "core/nets/torch_runtime.h"
+
+namespace dtf::cli {
+namespace {
+
+struct BenchArgs {
+  std::string frames = "assets/demo", out, detector = "assets/detector", pose = "assets/pose", field = "assets/field",
+              device = "cpu";
+  int repeats = 5, refine = 2, threads = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void runBench(const BenchArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  torch::Device device = nets::parseDevice(a.device);
+  nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
+  nets::PoseNetwork pose = nets::loadPoseModel(a.pose, device);
+  nets::FieldModel field = nets::loadFieldModel(a.field, device);
+  std::vector<std::string> prefixes = listNocsFrames(a.frames);
+  if (prefixes.empty()) throw InputError(a.frames, "no frames (NNNN_color.png) to benchmark");
+
+  std::vector<double> det, peaks, posePerObject, endToEnd, refine, code, mesh;
+  int width = 0, height = 0, objects = 0;
+  nets::PipelineOptions plain;
+  nets::PipelineOptions full;
+  full.refineIterations = a.refine;
+  full.inferCode = true;
+  full.meshes = true;
+  for (const std::string& prefix : prefixes) {
+    RgbdFrame frame = readNocsFrame(prefix, FrameReadOptions{false});
+    width = frame.depthMm.cols;
+    height = frame.depthMm.rows;
+    nets::runPipeline(detector, pose, field, frame, plain);  // warm-up
+    for (int r = 0; r < a.repeats; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      nets::PipelineResult res = nets::runPipeline(detector, pose, field, frame, plain);
+      endToEnd.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      det.push_back(res.timing.detectorMs);
+      peaks.push_back(res.timing.peaksMs);
+      if (res.timing.objects > 0) posePerObject.push_back(res.timing.poseMs / res.timing.objects);
+    }
+    nets::PipelineResult res = nets::runPipeline(detector, pose, field, frame, full);
+    objects += res.timing.objects;
+    if (res.timing.objects > 0) {
+      refine.push_back(res.timing.refineMs / res.timing.objects);
+      code.push_back(res.timing.codeMs / res.timing.objects);
+      mesh.push_back(res.timing.meshMs / res.timing.objects);
+    }
+  }
+  const double e2e = median(endToEnd);
+  nlohmann::json j = {{"fps_end_to_end", e2e > 0 ? 1000.0 / e2e : 0.0},
+                      {"stages_ms",
+                       {{"detector", median(det)},
+                        {"peaks", median(peaks)},
+                        {"pose_per_object", median(posePerObject)},
+                        {"code_inference_per_object", median(code)},
+                        {"mesh_extraction_per_object", median(mesh)},
+                        {"refinement_per_object", median(refine)},
+                        {"end_to_end", e2e}}},
+                      {"refine_iterations", a.refine},
+                      {"threads", torch::get_num_threads()},
+                      {"device", a.device},
+                      {"resolution", {width, height}},
+                      {"detector_input", {detector.config.inputWidth, detector.config.inputHeight}},
+                      {"frames", prefixes.size()},
+                      {"repeats", a.repeats},
+                      {"objects_per_frame", static_cast<double>(objects) / prefixes.size()}};
+  std::cout << std::fixed << std::setprecision(2) << "end to end (detector + peaks + pose): " << e2e << " ms = "
+            << j["fps_end_to_end"].get<double>() << " FPS at " << width << "x" << height << ", " << torch::get_num_threads()
+            << " thread(s)\n"
+            << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms, pose " << median(posePerObject)
+            << " ms/object\n  optional: refinement (" << a.refine << " it.) " << median(refine) << " ms/object, code inference "
+            << median(code) << " ms/object, mesh extraction " << median(mesh) << " ms/object\n";
+  if (!a.out.empty()) {
+    writeBytesAtomically(a.out, j.dump(2) + "\n");
+    std::cout << "written " << a.out << "\n";
+  }
+}
+
+void registerBench(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "time the pipeline per stage (median ms) and end to end (FPS)");
+  cmd->add_option("--frames", args->frames, "folder of NOCS-layout frames")->capture_default_str();
+  cmd->add_option("--out", args->out, "BENCH.json");
+  cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
+  cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
+  cmd->add_option("--detector", args->detector, "detector model folder")->capture_default_str();
+  cmd->add_option("--pose", args->pose, "pose model folder")->capture_default_str();
+  cmd->add_option("--field", args->field, "field model folder")->capture_default_str();
+  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->callback([args] { runBench(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerBench)
+}  // namespace dtf::cli

@@ -1,0 +1,52 @@
+// `dtf synth instances --out DIR --split train|val|test --per-category N [--seed S]`: writes the
+// procedural object instances of a split (canonical meshes + SDF samples + index.json) with the
+// shapes library's writeInstanceSet, which is what the field trainer reads.
+#include <iostream>
+
+#include "app/cli/command.h"
+#include "core/common/error.h"
+#include "core/data/instance_set.h"
+
+namespace dtf::cli {
+namespace {
+
+struct SynthInstancesArgs {
+  std::string out, split = "train";
+  int perCategory = 10, threads = 2;
+  uint64_t seed = 1;
+};
+
+void runSynthInstances(const SynthInstancesArgs& a) {
+  auto split = splitFromName(a.split);
+  if (!split) throw InputError("--split", "must be train, val or test, got '" + a.split + "'");
+  InstanceSetOptions options;
+  options.threads = a.threads;
+  auto ids = writeInstanceSet(a.out, *split, InstanceCounts::same(a.perCategory), a.seed, options,
+                              [](int done, int total, const std::string& name) {
+                                std::cout << "\r" << done << "/" << total << " " << name << "      " << std::flush;
+                              });
+  std::cout << "\nwrote " << ids.size() << " instances to " << a.out << "/instances/" << a.split << "\n";
+}
+
+void registerSynthInstances(CLI::App& app) {
+  // `synth` may also hold the scene generator: reuse it when it is already registered.
+  CLI::App* synth = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "synth") synth = sub;
+  if (!synth) {
+    synth = app.add_subcommand("synth", "generate procedural data");
+    synth->require_subcommand(1);
+  }
+  auto a = std::make_shared<SynthInstancesArgs>();
+  CLI::App* cmd = synth->add_subcommand("instances", "object instances of one split (meshes + SDF samples)");
+  cmd->add_option("--out", a->out, "data set folder")->required();
+  cmd->add_option("--split", a->split, "train, val or test");
+  cmd->add_option("--per-category", a->perCategory, "instances per category");
+  cmd->add_option("--seed", a->seed, "instance-set seed");
+  cmd->add_option("--threads", a->threads, "instances generated in parallel");
+  cmd->callback([a] { runSynthInstances(*a); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerSynthInstances)
+}  // namespace dtf::cli

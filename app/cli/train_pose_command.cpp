@@ -1,0 +1,130 @@
+// `dtf train pose --data DIR --config FILE --out DIR [--field DIR] [--split train] [--device cpu]
+// [--threads N] [--resume]`: trains the pose regression on the objects of DIR/scenes/<split>
+// (ground-truth masks) plus, with the viewpoint-sampling strategy, partial clouds of the split's
+// instances rendered from a hemisphere of viewpoints (render's offscreen renderer, EGL/OSMesa).
+// The field (g, v, and the frozen template network for the shape-invariant loss) comes from --field.
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "app/cli/command.h"
+#include "core/common/error.h"
+#include "core/io/intrinsics_file.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/pose_field_link.h"
+#include "core/nets/pose_trainer.h"
+#include "core/nets/pose_training_data.h"
+#include "core/nets/torch_runtime.h"
+#include "render/gl_context.h"
+#include "render/gpu_mesh.h"
+#include "render/offscreen_renderer.h"
+
+namespace dtf::cli {
+namespace {
+
+struct TrainPoseArgs {
+  std::string data, config, out, field, split = "train", device = "cpu";
+  int threads = 0;
+  bool resume = false;
+};
+
+// Depth of one canonical mesh through the offscreen renderer; the GPU copy of each mesh is kept
+// (every instance is rendered from many viewpoints).
+class ViewRenderer {
+ public:
+  ViewRenderer() : context_(render::createOffscreenContext()) {}
+  cv::Mat operator()(const TriangleMesh& mesh, const Eigen::Matrix4d& modelToCamera, const CameraIntrinsics& camera) {
+    context_->makeCurrent();
+    if (!renderer_ || renderer_->width() != camera.width || renderer_->height() != camera.height)
+      renderer_ = std::make_unique<render::OffscreenRenderer>(camera.width, camera.height);
+    renderer_->setCamera(camera);
+    auto& gpu = meshes_[&mesh];
+    if (!gpu) gpu = std::make_unique<render::GpuMesh>(mesh);
+    renderer_->clear();
+    renderer_->drawMesh(*gpu, modelToCamera.cast<float>());
+    return renderer_->readDepthMetres();
+  }
+
+ private:
+  std::unique_ptr<render::GlContext> context_;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  std::map<const TriangleMesh*, std::unique_ptr<render::GpuMesh>> meshes_;
+};
+
+void runTrainPose(const TrainPoseArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  torch::Device device = nets::parseDevice(a.device);
+  nets::PoseTrainerInputs in;
+  in.config = nets::readPoseConfig(a.config);
+
+  std::unique_ptr<nets::FieldModel> field;
+  std::unique_ptr<nets::PoseFieldLink> link;
+  if (!a.field.empty()) {
+    field = std::make_unique<nets::FieldModel>(nets::loadFieldModel(a.field, device));
+    link = std::make_unique<nets::PoseFieldLink>(nets::makePoseFieldLink(*field, static_cast<int>(in.config.training.shapeInvariantPoints), 48, device));
+    in.field = link.get();
+  } else if (in.config.strategies.useCodes || in.config.strategies.shapeInvariant) {
+    std::cout << "note: no --field given: training without codes and without the shape-invariant loss\n";
+  }
+
+  std::vector<nets::ViewInstance> instances;
+  const bool haveScenes = std::filesystem::is_directory(std::filesystem::path(a.data) / "scenes" / a.split);
+  if (haveScenes) {
+    nets::SceneSampleStats stats;
+    in.sceneSamples = nets::loadSceneSamples(a.data, a.split, static_cast<int>(in.config.training.minPoints), 2048, &stats);
+    std::cout << "scenes: " << stats.frames << " frames, " << in.sceneSamples.size() << " objects ("
+              << stats.skippedFewPoints << " with fewer than " << in.config.training.minPoints << " points skipped)\n";
+    instances = nets::loadViewInstances(a.data, a.split, in.sceneSamples);
+  } else {
+    // No scenes of this split: the viewpoint-sampled clouds of its instances are the training set.
+    if (!in.config.strategies.viewpointSampling || in.config.training.viewsPerInstance <= 0)
+      throw InputError((std::filesystem::path(a.data) / "scenes" / a.split).string(),
+                       "no scenes to train on, and viewpoint sampling is off in the config");
+    instances = nets::loadViewInstancesFromIndex(a.data, a.split);
+    std::cout << "no scenes in " << a.data << ": training on viewpoint-sampled clouds of " << instances.size()
+              << " instances\n";
+  }
+  in.modelPoints = nets::sampleModelPoints(instances, static_cast<int>(in.config.training.modelPoints), 11);
+  if (in.config.strategies.viewpointSampling && in.config.training.viewsPerInstance > 0) {
+    ViewRenderer renderer;
+    // The scenes' own camera, so the rendered clouds have their density and perspective.
+    const std::filesystem::path k = findIntrinsicsFile(std::filesystem::path(a.data) / "scenes" / a.split);
+    CameraIntrinsics camera = k.empty() ? CameraIntrinsics::camera25() : readIntrinsicsFile(k);
+    in.viewSamples = nets::sampleViewpoints(
+        instances, static_cast<int>(in.config.training.viewsPerInstance),
+        [&](const TriangleMesh& m, const Eigen::Matrix4d& T, const CameraIntrinsics& c) { return renderer(m, T, c); },
+        camera, static_cast<int>(in.config.training.minPoints), in.config.training.seed);
+    std::cout << "viewpoint sampling: " << in.viewSamples.size() << " partial clouds of " << instances.size()
+              << " instances\n";
+  }
+  in.meanSizes = nets::meanCategorySizes(haveScenes ? in.sceneSamples : in.viewSamples);
+  in.provenance = {{"data", a.data}, {"split", a.split}, {"field", a.field}, {"device", a.device}, {"config_file", a.config}};
+  nets::PoseTrainingResult r = nets::trainPoseNetwork(in, a.out, device, a.resume, std::cout);
+  std::cout << "trained " << r.steps << " steps in " << r.seconds << " s (loss " << r.firstLoss << " -> " << r.lastLoss
+            << "); model in " << a.out << "\n";
+}
+
+void registerTrainPose(CLI::App& app) {
+  CLI::App* train = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "train") train = sub;
+  if (!train) {
+    train = app.add_subcommand("train", "train a network");
+    train->require_subcommand(1);
+  }
+  auto args = std::make_shared<TrainPoseArgs>();
+  CLI::App* cmd = train->add_subcommand("pose", "train the pose regression (PointNet++ with the field's codes)");
+  cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>, DIR/instances/<split>)")->required();
+  cmd->add_option("--config", args->config, "pose config JSON (assets/pose/pose.json)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "model folder (checkpoint, manifest, weights, log, curve)")->required();
+  cmd->add_option("--field", args->field, "trained field model folder (codes g, v and the template network)");
+  cmd->add_option("--split", args->split, "split to train on")->capture_default_str();
+  cmd->add_option("--device", args->device, "cpu or cuda[:N]")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
+  cmd->callback([args] { runTrainPose(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerTrainPose)
+}  // namespace dtf::cli

@@ -1,0 +1,40 @@
+// The viewer's frame loop, the same with a window and headless. Each frame, in this order:
+//   1. host.beginFrame: input, framebuffer size, ImGui::NewFrame;
+//   2. the user's UI first (menu bar, shortcuts): it may change the data the rest draws;
+//   3. the panels, each draw(state, &open);
+//   4. the scene (camera input, then the 3D layers) into the renderer;
+//   5. host.endFrame: ImGui::Render drawn over the scene, shown in the window;
+//   6. after the last frame (--frames), the screenshot.
+#pragma once
+#include "app/viewer/panels.h"
+#include "app/viewer/viewer_options.h"
+#include "app/viewer/viewer_state.h"
+
+namespace dtf::viewer {
+
+class ViewerHost;
+class SceneView;
+
+class ViewerApp {
+ public:
+  explicit ViewerApp(ViewerOptions options);
+  // Runs until the window closes, Esc, or `frames` frames; returns the exit status.
+  int run();
+
+  // One frame on `host` (public so tests can step the loop headless).
+  bool frame(ViewerHost& host, SceneView& scene, float deltaSeconds);
+  ViewerState& state() { return state_; }
+
+ private:
+  void drawMenuBar();
+
+  ViewerOptions options_;
+  ViewerState state_;
+  ScenePanel scenePanel_;
+  FramePanel framePanel_;
+  HelpPanel helpPanel_;
+  bool sceneOpen_ = true, frameOpen_ = true, helpOpen_ = false;
+  bool quit_ = false;
+};
+
+}  // namespace dtf::viewer

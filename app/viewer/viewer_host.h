@@ -1,0 +1,29 @@
+// Where the viewer's frames go: a GLFW window, or an offscreen context (headless). Both draw the
+// scene and ImGui into the same OffscreenRenderer; the window then shows its colour target.
+#pragma once
+#include <memory>
+
+#include "render/gl_context.h"
+#include "render/imgui_layer.h"
+#include "render/offscreen_renderer.h"
+
+namespace dtf::viewer {
+
+class ViewerHost {
+ public:
+  virtual ~ViewerHost() = default;
+  // Polls input, sizes the renderer to the framebuffer and starts the ImGui frame. Returns false
+  // when the user closed the window.
+  virtual bool beginFrame(float deltaSeconds) = 0;
+  // Draws ImGui over the scene and shows the result.
+  virtual void endFrame() = 0;
+  virtual render::OffscreenRenderer& renderer() = 0;
+  virtual const render::GlContext& context() const = 0;
+};
+
+// Throws render::GlUnavailable when no window can open (no display).
+std::unique_ptr<ViewerHost> makeWindowHost(int width, int height);
+// Throws render::GlUnavailable when neither EGL nor OSMesa works.
+std::unique_ptr<ViewerHost> makeHeadlessHost(int width, int height);
+
+}  // namespace dtf::viewer

@@ -1,0 +1,132 @@
+#include "core/nets/pipeline_estimator.h"
+
+#include <chrono>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/error.h"
+#include "core/nets/field_code_inference.h"
+#include "core/nets/pipeline_object_points.h"
+#include "core/nets/pose_inference.h"
+
+namespace dtf::nets {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+std::vector<float> tensorToVector(const torch::Tensor& t) {
+  torch::Tensor c = t.detach().cpu().to(torch::kFloat).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+}  // namespace
+
+PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdFrame& frame,
+                               const std::vector<Detection>& detections, const PipelineOptions& o) {
+  checkFrameForPose(frame);
+  PipelineResult res;
+  const int64_t vDim = field.net->deformCodes.size(1);
+  std::vector<PoseQuery> queries;
+  for (size_t k = 0; k < detections.size(); ++k) {
+    const Detection& d = detections[k];
+    PipelineDrop drop{static_cast<int>(k), d.category, d.score, ""};
+    if (d.category == Category::Distractor) {
+      drop.reason = "not one of the six categories";
+      res.dropped.push_back(drop);
+      continue;
+    }
+    std::vector<Eigen::Vector3f> pts = d.mask.empty() ? std::vector<Eigen::Vector3f>() : maskedPoints(frame, d.mask);
+    if (static_cast<int>(pts.size()) < o.minPoints) {
+      drop.reason = std::to_string(pts.size()) + " valid depth points under the mask (fewer than " +
+                    std::to_string(o.minPoints) + ")";
+      res.dropped.push_back(drop);
+      continue;
+    }
+    PipelineObject obj;
+    obj.category = d.category;
+    obj.score = d.score;
+    obj.detection = static_cast<int>(k);
+    obj.points = static_cast<int>(pts.size());
+    obj.deformCode = d.code;
+    obj.deformCode.resize(vDim, 0.0f);  // a detector without codes gives the template itself
+    PoseQuery q;
+    q.category = d.category;
+    q.points = std::move(pts);
+    q.templateCode = tensorToVector(field.net->categoryCodes.index({categoryIndex(d.category)}));
+    q.deformCode = obj.deformCode;
+    queries.push_back(std::move(q));
+    res.objects.push_back(std::move(obj));
+  }
+  auto t = Clock::now();
+  std::vector<ObjectPose> poses = estimatePoses(pose, queries);
+  res.timing.poseMs = msSince(t);
+  for (size_t i = 0; i < res.objects.size(); ++i) {
+    PipelineObject& obj = res.objects[i];
+    obj.pose = poses[i];
+    if (o.refineIterations > 0) {
+      t = Clock::now();
+      RefineOptions ro = o.refine;
+      ro.iterations = o.refineIterations;
+      RefineResult r = refinePose(pose, field, queries[i], obj.pose, ro);
+      obj.pose = r.pose;
+      obj.deformCode = r.deformCode;
+      res.timing.refineMs += msSince(t);
+    }
+    if (o.inferCode) {
+      t = Clock::now();
+      // The observed points in the canonical frame of the estimated pose, seen along the ray to the object.
+      const double s = obj.pose.scale();
+      std::vector<Eigen::Vector3f> canonical;
+      for (const Eigen::Vector3f& p : queries[i].points)
+        canonical.push_back((obj.pose.R.transpose() * (p.cast<double>() - obj.pose.t) / s).cast<float>());
+      Eigen::Vector3f view = (obj.pose.R.transpose() * obj.pose.t.normalized()).cast<float>();
+      CodeFitResult fit = fitCode(field, obj.category, FitTarget::DeformationCode, fitDataFromObservedPoints(canonical, view),
+                                  field.net->categoryCodes.device());
+      obj.deformCode = fit.code.deformCode;
+      res.timing.codeMs += msSince(t);
+    }
+    if (o.meshes) {
+      t = Clock::now();
+      FieldCode code = categoryTemplateCode(field, obj.category);
+      code.deformed = true;
+      code.deformCode = obj.deformCode;
+      obj.mesh = extractFieldMesh(field, code, o.mesh, field.net->categoryCodes.device());
+      res.timing.meshMs += msSince(t);
+    }
+  }
+  res.timing.objects = static_cast<int>(res.objects.size());
+  res.timing.totalMs = res.timing.poseMs + res.timing.refineMs + res.timing.codeMs + res.timing.meshMs;
+  return res;
+}
+
+PipelineResult runPipeline(DetectorModel& detector, PoseNetwork& pose, FieldModel& field, const RgbdFrame& frame,
+                           const PipelineOptions& options) {
+  checkFrameForPose(frame);
+  DetectionTiming dt;
+  std::vector<Detection> dets = detector.detect(frame.colorBgr, frame.depthMm, &dt);
+  PipelineResult res = estimateObjects(pose, field, frame, dets, options);
+  res.timing.detectorMs = dt.networkMs;
+  res.timing.peaksMs = dt.decodeMs;
+  res.timing.totalMs += dt.networkMs + dt.decodeMs;
+  return res;
+}
+
+std::vector<Detection> detectionsFromGroundTruth(const RgbdFrame& frame, FieldModel& field) {
+  if (!frame.gt) throw InputError(frame.prefix + "_gt.json", "ground-truth masks need the frame's gt.json");
+  if (frame.mask.empty()) throw InputError(frame.prefix + "_mask.png", "ground-truth masks need the frame's mask");
+  std::vector<Detection> out;
+  for (const GtObject& g : *frame.gt) {
+    if (g.instanceId < 0 || g.category == Category::Distractor) continue;
+    Detection d;
+    d.category = g.category;
+    d.score = 1.0f;
+    d.mask = frame.mask == g.instanceId;
+    const int i = field.instanceIndex(g.model);
+    d.code = i >= 0 ? tensorToVector(field.net->deformCodes.index({i})) : std::vector<float>(field.net->deformCodes.size(1), 0.0f);
+    cv::Moments m = cv::moments(d.mask, true);
+    d.centerPx = m.m00 > 0 ? cv::Point2d(m.m10 / m.m00, m.m01 / m.m00) : cv::Point2d(0, 0);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace dtf::nets

@@ -1,0 +1,47 @@
+// The end-to-end evaluation behind `dtf eval --stage pipeline`: the pipeline on every frame of a
+// split (the detector's masks, or the ground-truth masks), its objects and the truths through the
+// NOCS protocol of core/eval in two IoU modes (exact and the NOCS code's), the Chamfer distance of
+// each matched object's reconstruction to its true mesh (canonical frame, 1024 uniform points a
+// side, x 1e3), and the pipeline's speed.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/eval/nocs_metrics.h"
+#include "core/nets/pipeline_estimator.h"
+
+namespace dtf::nets {
+
+struct PipelineEvalOptions {
+  PipelineOptions pipeline;
+  bool chamfer = true;      // extract meshes and compare with the truth (costs mesh extraction)
+  int chamferPoints = 1024;
+  double minMaskIou = 0.3;  // a detection is "the" reconstruction of a truth above this mask IoU
+  int maxFrames = 0;        // 0 = all
+};
+
+struct PipelineEvaluation {
+  int frames = 0;
+  NocsMetrics exact, nocs;
+  std::map<Category, std::vector<double>> chamferX1e3;  // per matched object
+  // Times summed over the frames (ms): detector+peaks+pose+refine is the "pose step" of the FPS.
+  PipelineTiming time;
+  int droppedObjects = 0;
+  double fps() const;  // frames / (detector + peaks + pose + code + refine) seconds; meshes excluded
+  // {"exact": METRICS, "nocs": METRICS, "chamfer_x1e3": {"mean", "std", "per_category"}, "fps", ...}
+  nlohmann::json toJson() const;
+  // The per-category table (IoU25/50/75, 5/2, 5/5, 10/2, 10/5, 10/10, CD) of both IoU modes.
+  std::string table() const;
+};
+
+// detector: null for ground-truth masks. progress(done, total) after each frame.
+PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, FieldModel& field,
+                                    const std::filesystem::path& dataDir, const std::string& split,
+                                    const PipelineEvalOptions& options,
+                                    const std::function<void(int, int)>& progress = nullptr);
+
+}  // namespace dtf::nets

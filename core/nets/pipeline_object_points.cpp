@@ -1,0 +1,33 @@
+#include "core/nets/pipeline_object_points.h"
+
+#include "core/common/error.h"
+#include "core/geometry/depth_back_projection.h"
+
+namespace dtf::nets {
+
+namespace {
+std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
+}  // namespace
+
+void checkFrameForPose(const RgbdFrame& frame) {
+  const std::string depthFile = frame.prefix + "_depth.png";
+  if (frame.depthMm.empty()) throw InputError(depthFile, "no depth image");
+  if (frame.depthMm.type() != CV_16UC1) throw InputError(depthFile, "depth must be 16-bit millimetres");
+  if (!frame.colorBgr.empty() && frame.colorBgr.size() != frame.depthMm.size())
+    throw InputError(frame.prefix + "_color.png", "colour image is " + sizeText(frame.colorBgr) + " but the depth image is " +
+                                                      sizeText(frame.depthMm) + "; they must be the same size");
+  if (!frame.mask.empty() && frame.mask.size() != frame.depthMm.size())
+    throw InputError(frame.prefix + "_mask.png", "mask is " + sizeText(frame.mask) + " but the depth image is " +
+                                                     sizeText(frame.depthMm));
+  if (cv::countNonZero(frame.depthMm) == 0)
+    throw InputError(depthFile, "depth is 0 (no reading) at every pixel: no object can be located");
+}
+
+std::vector<Eigen::Vector3f> maskedPoints(const RgbdFrame& frame, const cv::Mat& mask) {
+  if (mask.type() != CV_8UC1 || mask.size() != frame.depthMm.size())
+    throw InputError(frame.prefix, "object mask is " + sizeText(mask) + ", not an 8-bit mask of the depth's size " +
+                                       sizeText(frame.depthMm));
+  return backProjectDepth(frame.depthMm, frame.intrinsics, mask);
+}
+
+}  // namespace dtf::nets

@@ -1,0 +1,68 @@
+#include "core/nets/pipeline_pose_stage.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/io/gltf_export.h"
+#include "core/io/gt_file.h"
+#include "core/nets/pipeline_box_overlay.h"
+
+namespace dtf::nets {
+
+nlohmann::json poseObjectJson(const PipelineObject& o) {
+  nlohmann::json R = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R.push_back(o.pose.R(r, c));
+  return {{"category", categoryName(o.category)},
+          {"score", o.score},
+          {"R", R},
+          {"t", {o.pose.t.x(), o.pose.t.y(), o.pose.t.z()}},
+          {"size", {o.pose.size.x(), o.pose.size.y(), o.pose.size.z()}}};
+}
+
+PoseStage::PoseStage(PoseNetwork& pose, FieldModel& field, PipelineOptions options, std::filesystem::path meshesDir,
+                     std::filesystem::path boxesPng)
+    : pose_(pose), field_(field), options_(std::move(options)), meshesDir_(std::move(meshesDir)), boxesPng_(std::move(boxesPng)) {
+  if (!meshesDir_.empty()) options_.meshes = true;
+}
+
+void PoseStage::run(const RgbdFrame& frame, const std::vector<Detection>& detections, nlohmann::json& objects,
+                    const std::string& resultPath) {
+  PipelineResult res = estimateObjects(pose_, field_, frame, detections, options_);
+  timing_ = res.timing;
+  const std::string stem = std::filesystem::path(resultPath).stem().string();
+  if (!meshesDir_.empty()) std::filesystem::create_directories(meshesDir_);
+  for (const PipelineDrop& d : res.dropped) objects[d.detection]["dropped"] = d.reason;
+  for (const PipelineObject& o : res.objects) {
+    nlohmann::json& j = objects[o.detection];
+    for (auto& [key, value] : poseObjectJson(o).items()) j[key] = value;
+    j["code"] = o.deformCode;
+    j["pose_points"] = o.points;
+    j["refine_iterations"] = options_.refineIterations;
+    if (!meshesDir_.empty()) {
+      GltfScene scene;
+      scene.frame = GltfFrame::OpenCvCamera;
+      const Eigen::Matrix4d placed = similarityTransform(o.pose);
+      if (!o.mesh.empty()) scene.nodes.push_back({categoryName(o.category) + " mesh", placed, o.mesh});
+      scene.nodes.push_back({categoryName(o.category) + " box", placed,
+                             boxEdgeLines(o.pose.size / o.pose.scale(), Eigen::Vector3f(1, 0, 0))});
+      const std::string file = stem + "_object_" + std::to_string(o.detection) + ".glb";
+      exportGltf(meshesDir_ / file, scene);
+      j["mesh"] = (meshesDir_ / file).string();
+      j["mesh_triangles"] = o.mesh.triangles.size();
+    }
+  }
+  if (!boxesPng_.empty()) {
+    std::vector<GtObject> truth;
+    const std::filesystem::path gt = frame.prefix + "_gt.json";
+    if (frame.gt) truth = *frame.gt;
+    else if (std::filesystem::exists(gt)) truth = readGtFile(gt);
+    std::vector<uchar> bytes;
+    if (!cv::imencode(".png", drawPoseBoxes(frame.colorBgr, frame.intrinsics, res.objects, truth), bytes))
+      throw InputError(boxesPng_.string(), "cannot encode the PNG");
+    writeBytesAtomically(boxesPng_, std::string(bytes.begin(), bytes.end()));
+  }
+}
+
+}  // namespace dtf::nets

@@ -1,0 +1,40 @@
+#include "core/nets/refine_iterative.h"
+
+namespace dtf::nets {
+
+RefineResult refinePose(PoseNetwork& net, FieldModel& field, const PoseQuery& query, const ObjectPose& initial,
+                        const RefineOptions& o) {
+  const double clamp = o.alignment.residualClamp;
+  RefineResult res;
+  res.pose = initial;
+  res.deformCode = query.deformCode;
+  res.initialLoss = fieldFitLoss(field, query.category, res.deformCode, query.points, initial, clamp);
+  res.finalLoss = res.initialLoss;
+  res.inliers = static_cast<int>(query.points.size());
+  PoseQuery current = query;
+  for (int it = 0; it < o.iterations; ++it) {
+    if (it > 0) {
+      // Re-run the regression on the updated points and code; keep it only if the field fits better.
+      current.deformCode = res.deformCode;
+      ObjectPose again = estimatePoses(net, {current}, 1 + it)[0];
+      if (fieldFitLoss(field, query.category, res.deformCode, current.points, again, clamp) <
+          fieldFitLoss(field, query.category, res.deformCode, current.points, res.pose, clamp))
+        res.pose = again;
+    }
+    SdfAlignmentResult a = alignToField(field, query.category, res.deformCode, current.points, res.pose, o.alignment);
+    if (a.finalLoss < a.initialLoss) {
+      res.pose = a.pose;
+      res.deformCode = a.deformCode;
+    }
+    std::vector<float> residual;
+    res.finalLoss = fieldFitLoss(field, query.category, res.deformCode, query.points, res.pose, clamp, &residual);
+    std::vector<Eigen::Vector3f> inliers;
+    for (size_t i = 0; i < query.points.size(); ++i)
+      if (residual[i] < o.inlierThreshold) inliers.push_back(query.points[i]);
+    current.points = static_cast<int>(inliers.size()) >= o.minInliers ? inliers : query.points;
+    res.inliers = static_cast<int>(current.points.size());
+  }
+  return res;
+}
+
+}  // namespace dtf::nets

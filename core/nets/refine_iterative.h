@@ -1,0 +1,34 @@
+// IR, the iterative refinement of the paper's 4.2: align the reconstructed shape to the observed
+// points through the field's SDF (refine_sdf_alignment.h), update the pose and the code, keep the
+// points the aligned shape explains (|SDF| below a threshold: mask leaks and background drop out),
+// re-run the pose regression on those updated points, keep whichever pose the field fits better,
+// and repeat. The number of iterations is the option; 0 returns the regression unchanged.
+#pragma once
+#include <vector>
+
+#include "core/nets/field_model.h"
+#include "core/nets/pose_inference.h"
+#include "core/nets/refine_sdf_alignment.h"
+
+namespace dtf::nets {
+
+struct RefineOptions {
+  int iterations = 2;
+  SdfAlignmentOptions alignment;
+  double inlierThreshold = 0.04;  // canonical units (diagonal 1)
+  int minInliers = 32;            // fewer inliers than this: keep every point
+};
+
+struct RefineResult {
+  ObjectPose pose;
+  std::vector<float> deformCode;
+  double initialLoss = 0, finalLoss = 0;  // fieldFitLoss on all observed points
+  int inliers = 0;
+};
+
+// query: the object's observed points, category and codes (g may be empty when the pose network
+// uses no codes; v is the code being refined). initial: the pose regression's estimate.
+RefineResult refinePose(PoseNetwork& net, FieldModel& field, const PoseQuery& query, const ObjectPose& initial,
+                        const RefineOptions& options = {});
+
+}  // namespace dtf::nets
