@@ -4,6 +4,7 @@
 // N scene layouts seen from K viewpoints each, with a progress bar and the measured frames/s.
 // `dtf synth sheet --out PNG [--frames F] SCENEDIR...`: a contact sheet of the first F frames of
 // each scene folder (colour, depth, mask, NOCS map).
+#include <chrono>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -21,13 +22,14 @@
 namespace dtf::cli {
 namespace {
 
-// Scene meshes: marching cubes at 64 cells (about 10k triangles an object, 1.7% of the diagonal
-// per cell, well under a millimetre of surface error); the instance files keep the finer default.
-constexpr int kSceneMeshResolution = 64;
-
 struct SynthArgs {
   std::string out, split = "train", style = "clean";
   int scenes = 10, views = 1, perCategory = 10, threads = 0;
+  // Instance files: the shape library's defaults. Scene meshes: marching cubes at 64 cells (about
+  // 10k triangles an object, cells of 1.7% of the diagonal, well under a millimetre of surface
+  // error), which renders several times faster on a CPU rasteriser.
+  int meshResolution = ShapeMeshOptions{}.resolution, sceneMeshResolution = 64;
+  int sdfVolumeSamples = SdfSampleOptions{}.volumeSamples, sdfSurfaceSamples = SdfSampleOptions{}.surfaceSamples;
   std::uint64_t seed = 1;
 };
 
@@ -44,12 +46,15 @@ void runSynth(const SynthArgs& a) {
   nets::TrainingProgressBar instanceBar("instances", a.perCategory * kNumCategories, std::cout);
   InstanceSetOptions instanceOptions;
   instanceOptions.threads = std::max(1, a.threads == 0 ? 2 : a.threads);
+  instanceOptions.mesh.resolution = a.meshResolution;
+  instanceOptions.samples.volumeSamples = a.sdfVolumeSamples;
+  instanceOptions.samples.surfaceSamples = a.sdfSurfaceSamples;
   const auto ids = writeInstanceSet(a.out, instanceSplit, InstanceCounts::same(a.perCategory), a.seed, instanceOptions,
                                     [&](int done, int, const std::string& name) { instanceBar.update(done, name); });
   instanceBar.finish();
   std::vector<ShapeInstance> instances;
   ShapeMeshOptions mesh;
-  mesh.resolution = kSceneMeshResolution;
+  mesh.resolution = a.sceneMeshResolution;
   for (const auto& id : ids) instances.push_back(generateInstance(id, mesh));
 
   auto context = render::createOffscreenContext();
@@ -119,6 +124,10 @@ void registerSynth(CLI::App& app) {
   synth->add_option("--style", a->style, "sensor style: clean (CAMERA25-like) or real (REAL275-like)");
   synth->add_option("--per-category", a->perCategory, "instances per category");
   synth->add_option("--threads", a->threads, "worker threads for noise and PNG encoding (0: cores - 1)");
+  synth->add_option("--mesh-resolution", a->meshResolution, "marching-cubes cells of the instance meshes written");
+  synth->add_option("--scene-mesh-resolution", a->sceneMeshResolution, "marching-cubes cells of the meshes rendered");
+  synth->add_option("--sdf-volume-samples", a->sdfVolumeSamples, "SDF samples per instance (near-surface + uniform)");
+  synth->add_option("--sdf-surface-samples", a->sdfSurfaceSamples, "surface samples with normals per instance");
   synth->callback([a, synth] {
     if (synth->get_subcommands().empty()) runSynth(*a);
   });

@@ -109,7 +109,7 @@ MetricShape buildCamera(const ShapeParams& params) {
   c.hasGrip = gripD > 0.004f;
   c.gripHalf = Eigen::Vector3f(0.5f * gripW, 0.46f * H, 0.5f * (gripD + 0.01f));
   c.gripCentre = Eigen::Vector3f(-0.5f * W + 0.5f * gripW, 0.5f * H, c.frontZ + 0.5f * (gripD - 0.01f));
-  c.gripRound = std::min(0.45f * std::min(gripW, gripD + 0.01f), 0.012f);
+  c.gripRound = std::min(0.35f * std::min(gripW, gripD + 0.01f), 0.008f);
 
   c.shutterR = static_cast<float>(shapeParam(params, "shutter_radius"));
   c.shutterH = 0.0035f;  // half height: sits 3.5 mm into the body, stands 3.5 mm above it

@@ -108,14 +108,19 @@ std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const
 
   std::vector<json> records(ids.size());
   std::atomic<size_t> next{0};
-  std::mutex mutex;
+  std::mutex mutex, meshWriteMutex;
   int done = 0;
   std::exception_ptr failure;
   auto worker = [&] {
     for (size_t i = next++; i < ids.size(); i = next++) {
       try {
         const ShapeInstance s = generateInstance(ids[i], options.mesh);
-        writeTriangleMesh(splitDir / (ids[i].name + ".ply"), s.mesh);
+        {
+          // OpenMesh's writers are process-wide singletons (and core/io quiets its global log
+          // streams while writing): one mesh file at a time.
+          std::lock_guard<std::mutex> lock(meshWriteMutex);
+          writeTriangleMesh(splitDir / (ids[i].name + ".ply"), s.mesh);
+        }
         writeSdfSamples(splitDir / (ids[i].name + ".sdf"), sampleSdf(s, options.samples, hashSeeds(ids[i].seed, 1)));
         std::lock_guard<std::mutex> lock(mutex);
         records[i] = recordJson(ids[i], s);

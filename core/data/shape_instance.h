@@ -38,7 +38,8 @@ struct ShapeMeshOptions {
 // Draws the parameters from `seed` and builds the instance.
 ShapeInstance generateShape(Category category, uint64_t seed, const ShapeMeshOptions& options = {});
 // Builds the instance with the given parameters (every name of shapeParamRanges(category) must be
-// present; throws InputError otherwise).
+// present; throws InputError otherwise). Values outside the ranges are used as given, with no
+// guarantee that the shape stays valid.
 ShapeInstance generateShape(Category category, const ShapeParams& params, const ShapeMeshOptions& options = {});
 
 // The canonical signed distance at many points (what the sampler and the tests use).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
@@ -12,16 +13,31 @@ namespace dtf {
 
 namespace {
 
-// Field values by finest-grid point index, filled a level at a time in batches.
+// Field values by finest-grid point index, filled a level at a time in batches. A flat array
+// (NaN = not evaluated) up to kFlatLimit grid points, a hash map above (memory then follows the
+// surface, not the volume).
 class FieldCache {
  public:
+  static constexpr int64_t kFlatLimit = int64_t(1) << 25;  // 129 MiB of floats, about 320^3
+
   FieldCache(const BatchedField& field, const MarchingCubesGrid& grid, size_t maxBatch, MarchingCubesStats& stats)
-      : field_(field), grid_(grid), maxBatch_(maxBatch), stats_(stats) {}
+      : field_(field), grid_(grid), maxBatch_(maxBatch), stats_(stats) {
+    const int64_t n = grid.resolution + 1;
+    if (n * n * n <= kFlatLimit) flat_.assign(static_cast<size_t>(n * n * n), std::numeric_limits<float>::quiet_NaN());
+  }
 
   // Queues grid point (i, j, k) (finest indices) unless already known or queued.
   void request(int i, int j, int k) {
     const int64_t key = grid_.pointIndex(i, j, k);
-    if (values_.try_emplace(key, 0.0f).second) {
+    bool fresh;
+    if (!flat_.empty()) {
+      float& slot = flat_[static_cast<size_t>(key)];
+      fresh = std::isnan(slot);
+      if (fresh) slot = 0;  // queued: not NaN any more
+    } else {
+      fresh = map_.try_emplace(key, 0.0f).second;
+    }
+    if (fresh) {
       pendingKeys_.push_back(key);
       pendingPoints_.push_back(grid_.point(i, j, k));
     }
@@ -35,7 +51,7 @@ class FieldCache {
       batch.assign(pendingPoints_.begin() + start, pendingPoints_.begin() + end);
       field_(batch, sdf);
       if (sdf.size() != batch.size()) throw std::runtime_error("marchingCubesSparse: field returned the wrong count");
-      for (size_t m = start; m < end; ++m) values_[pendingKeys_[m]] = sdf[m - start];
+      for (size_t m = start; m < end; ++m) slot(pendingKeys_[m]) = sdf[m - start];
       stats_.fieldEvaluations += batch.size();
       ++stats_.fieldCalls;
     }
@@ -43,14 +59,19 @@ class FieldCache {
     pendingPoints_.clear();
   }
 
-  float value(int i, int j, int k) const { return values_.at(grid_.pointIndex(i, j, k)); }
+  float value(int i, int j, int k) {
+    return slot(grid_.pointIndex(i, j, k));
+  }
 
  private:
+  float& slot(int64_t key) { return flat_.empty() ? map_.at(key) : flat_[static_cast<size_t>(key)]; }
+
   const BatchedField& field_;
   MarchingCubesGrid grid_;
   size_t maxBatch_;
   MarchingCubesStats& stats_;
-  std::unordered_map<int64_t, float> values_;
+  std::vector<float> flat_;
+  std::unordered_map<int64_t, float> map_;
   std::vector<int64_t> pendingKeys_;
   std::vector<Eigen::Vector3f> pendingPoints_;
 };

@@ -1,6 +1,7 @@
 #include "core/io/mesh_file_check.h"
 
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -34,31 +35,48 @@ void checkPly(const fs::path& file, uintmax_t fileBytes) {
   if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) throw InputError(where, "not a PLY file (no 'ply' magic line)");
   std::vector<PlyElement> elements;
   bool ended = false;
+  // Strict on every header line: OpenMesh's header parser loops forever on some malformed ones
+  // (found by tests/core/io_corrupt_input_test.cpp: "format binary_little_endian e.0" hangs it).
   for (int lineNo = 2; std::getline(in, line); ++lineNo) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream f(line);
-    std::string key;
-    f >> key;
+    std::vector<std::string> t((std::istream_iterator<std::string>(f)), std::istream_iterator<std::string>());
+    const std::string key = t.empty() ? "" : t[0];
     const std::string at = where + ": header line " + std::to_string(lineNo);
+    auto expectFields = [&](size_t n) {
+      if (t.size() != n) throw InputError(at, "malformed " + key + " line '" + line + "'");
+    };
     if (key == "end_header") {
+      expectFields(1);
       ended = true;
       break;
     } else if (key == "format") {
-      f >> format;
+      expectFields(3);
+      format = t[1];
+      if (t[2] != "1.0") throw InputError(at, "unsupported PLY version '" + t[2] + "' (only 1.0)");
     } else if (key == "element") {
+      expectFields(3);
       PlyElement e;
-      if (!(f >> e.name >> e.count) || e.count < 0) throw InputError(at, "malformed element line '" + line + "'");
+      e.name = t[1];
+      if (t[2].empty() || t[2].size() > 10 || t[2].find_first_not_of("0123456789") != std::string::npos ||
+          std::stoll(t[2]) > 0x7fffffffLL)
+        throw InputError(at, "element count '" + t[2] + "' is not a count");
+      e.count = std::stoll(t[2]);
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw InputError(at, "property before any element");
-      std::string type, itemType, name;
-      f >> type;
+      if (t.size() < 2) throw InputError(at, "malformed property line '" + line + "'");
+      std::string type = t[1], itemType, name;
       if (type == "list") {
-        f >> type >> itemType >> name;
+        expectFields(5);
+        type = t[2];
+        itemType = t[3];
+        name = t[4];
         if (plyTypeBytes(type) < 0 || plyTypeBytes(itemType) < 0) throw InputError(at, "unknown list type in '" + line + "'");
         int minItems = (name == "vertex_indices" || name == "vertex_index") ? 3 : 0;
         elements.back().minBytes += plyTypeBytes(type) + minItems * plyTypeBytes(itemType);
       } else {
+        expectFields(3);
         if (plyTypeBytes(type) < 0) throw InputError(at, "unknown property type '" + type + "'");
         elements.back().minBytes += plyTypeBytes(type);
       }

@@ -89,13 +89,25 @@ void saveDetectorWeights(DetectorNet& net, const std::filesystem::path& file) {
 
 void loadDetectorWeights(DetectorNet& net, const std::filesystem::path& file, torch::Device device) {
   if (!std::filesystem::exists(file)) throw InputError(file.string(), "no such weights file");
+  // Module::load replaces each tensor with the stored one whatever its shape, so the shapes the
+  // config gives are recorded first and compared after.
+  std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
+  for (const auto& p : net->named_parameters()) expected.emplace_back(p.key(), p.value().sizes().vec());
+  for (const auto& b : net->named_buffers()) expected.emplace_back(b.key(), b.value().sizes().vec());
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(file.string(), device);
-    net->load(archive);  // throws on a missing tensor or one of another shape
+    net->load(archive);  // throws on a missing tensor
   } catch (const c10::Error& e) {
     throw InputError(file.string(), std::string("weights do not fit this detector configuration: ") +
                                         e.what_without_backtrace());
+  }
+  auto params = net->named_parameters();
+  auto buffers = net->named_buffers();
+  for (const auto& [name, sizes] : expected) {
+    const torch::Tensor* t = params.find(name) ? params.find(name) : buffers.find(name);
+    if (!t || t->sizes().vec() != sizes)
+      throw InputError(file.string(), "tensor '" + name + "' has another shape than the detector config gives");
   }
   net->to(device);
 }

@@ -10,7 +10,7 @@ torch::nn::Sequential head(int64_t in, int64_t width, int64_t out) {
   torch::nn::Sequential s(torch::nn::Linear(in, width), torch::nn::ReLU(), torch::nn::Linear(width, width / 2),
                           torch::nn::ReLU(), torch::nn::Linear(width / 2, out));
   // Start near zero residuals (and, for rotation, near the identity below).
-  auto* last = s->ptr<torch::nn::LinearImpl>(4);
+  auto last = s->ptr<torch::nn::LinearImpl>(4);
   torch::NoGradGuard noGrad;
   last->weight.mul_(0.1);
   last->bias.zero_();

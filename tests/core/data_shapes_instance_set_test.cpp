@@ -58,7 +58,7 @@ TEST(DataShapesInstanceSet, WritesLayoutMergesSplitsAndIsDeterministic) {
   EXPECT_EQ(index.back().split, Split::Test);
   for (const auto& r : index) {
     EXPECT_TRUE(fs::exists(r.meshFile)) << r.meshFile;
-    EXPECT_NEAR(r.metricSize.norm(), r.metricScale, 1e-9);
+    EXPECT_NEAR(r.metricSize.norm(), r.metricScale, 1e-6);  // float box, double norm
   }
   // The files are what the generator makes: the mesh reads back, the samples match.
   const InstanceRecord& mug = *std::find_if(index.begin(), index.end(), [](auto& r) { return r.name == "mug_0001"; });

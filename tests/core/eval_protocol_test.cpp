@@ -132,7 +132,10 @@ TEST(EvalProtocol, DuplicatePredictionIsAFalsePositive) {
   a2.score = 0.8;
   b1.score = 0.7;
   const NocsMetrics m = evaluateNocs({{"f", {a, b}}}, {{"f", {b1, a2, a1}}}, IouMode::Exact);
-  for (int k = 0; k < kNumMetrics; ++k) EXPECT_NEAR(m.mAP[k], 100 * 5.0 / 6.0, 1e-9) << metricDefinitions()[k].key;
+  for (const char* k : {"iou25", "iou50", "iou75"}) EXPECT_NEAR(m.mAP[metric(k)], 100 * 5.0 / 6.0, 1e-9) << k;
+  // The pose metrics only see the pairs matched at IoU 0.1, and the duplicate is in none: as in
+  // the NOCS code, it costs nothing there.
+  for (const char* k : {"5deg2cm", "5deg5cm", "10deg2cm", "10deg5cm", "10deg10cm"}) EXPECT_NEAR(m.mAP[metric(k)], 100, 1e-9) << k;
 }
 
 TEST(EvalProtocol, ThreeIouModesDiffer) {
@@ -158,14 +161,23 @@ TEST(EvalProtocol, ThreeIouModesDiffer) {
   const double overlap = (hi0 - h) * (hi1 - h) * (hi0 + h) * (hi1 + h) * hi0 * hi1 * (hi0 + h) * (hi1 + h);
   const double nocs = overlap / (truthProduct + turnedProduct - overlap);
   EXPECT_NEAR(boxIou3d(turned, truth, IouMode::Nocs), nocs, 1e-12);
-  EXPECT_NEAR(nocs, 0.2327, 1e-4);  // the worked number: 0.0022275 / 0.0095717
-  // And through the protocol: IoU50 is 100 for exact, 0 for aabb (0.5 is not > 0.5) and nocs.
+  EXPECT_NEAR(nocs, 0.6066, 1e-4);  // the worked number: 0.004455 / (0.0054 + 0.0063991 - 0.004455)
+  // Not even translation invariant: the same two boxes 1 m further away score differently,
+  // while the real IoU modes do not move.
+  ObjectPose truthFar = truth, turnedFar = turned;
+  truthFar.t.z() += 1;
+  turnedFar.t.z() += 1;
+  EXPECT_GT(std::abs(boxIou3d(turnedFar, truthFar, IouMode::Nocs) - nocs), 0.05);
+  EXPECT_NEAR(boxIou3d(turnedFar, truthFar, IouMode::Exact), 1 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(boxIou3d(turnedFar, truthFar, IouMode::Aabb), 0.5, 1e-9);
+  // And through the protocol: IoU50 is 100 for exact and nocs, 0 for aabb (0.5 is not > 0.5).
   const std::vector<EvalFrame> gt = {{"f", {object(Category::Camera, {0, 0, 0.5}, {a, a, a})}}};
   const std::vector<EvalFrame> pred = {{"f", {object(Category::Camera, {0, 0, 0.5}, {a, a, a}, rotZ(45), 0.5)}}};
   EXPECT_EQ(evaluateNocs(gt, pred, IouMode::Exact).mAP[metric("iou50")], 100);
   EXPECT_EQ(evaluateNocs(gt, pred, IouMode::Aabb).mAP[metric("iou50")], 0);
   EXPECT_EQ(evaluateNocs(gt, pred, IouMode::Aabb).mAP[metric("iou25")], 100);
-  EXPECT_EQ(evaluateNocs(gt, pred, IouMode::Nocs).mAP[metric("iou25")], 0);
+  EXPECT_EQ(evaluateNocs(gt, pred, IouMode::Nocs).mAP[metric("iou50")], 100);
+  EXPECT_EQ(evaluateNocs(gt, pred, IouMode::Exact).mAP[metric("iou75")], 0);
 }
 
 TEST(EvalProtocol, MugHandleVisibilityDecidesSymmetry) {

@@ -150,6 +150,7 @@ TEST(IoGltfExport, KhronosValidatorReportsNoErrors) {
     int rc = validate(d / name, report);
     EXPECT_EQ(rc, 0) << name << ": " << report;
     EXPECT_NE(report.find("\"errors\":0"), std::string::npos) << report;
+    EXPECT_NE(report.find("\"warnings\":0"), std::string::npos) << report;  // none today: keep it so
   }
   // The .gltf is self-contained: nothing but the two files and the reports was written.
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 4);

@@ -134,7 +134,7 @@ TEST(IoMeshFile, BadFilesAreRefusedWithTheFileNamed) {
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "cuthead.ply"), "cuthead.ply", "header");
   dtf::test::writeAllBytes(d / "text.ply", "hello, I am not a mesh\n");
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "text.ply"), "text.ply", "not a PLY");
-  dtf::test::writeAllBytes(d / "huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999\n"
+  dtf::test::writeAllBytes(d / "huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 99999999\n"
                                            "property float x\nend_header\n");
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "huge.ply"), "huge.ply", "truncated");
   dtf::test::writeAllBytes(d / "asciicut.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
@@ -156,4 +156,13 @@ TEST(IoMeshFile, InconsistentMeshesAreRefusedOnWrite) {
   EXPECT_INPUT_ERROR(writeTriangleMesh(d / "bad.obj", m), "bad.obj", "2 colours");
   EXPECT_FALSE(fs::exists(d / "bad.ply"));
   EXPECT_INPUT_ERROR(writeTriangleMesh(d / "nofolder" / "x.ply", tetrahedron(false, false)), "x.ply");
+}
+
+TEST(IoMeshFile, HeaderThatHangsOpenMeshIsRefused) {
+  // Found by the corrupt-input test: OpenMesh 9 loops forever on this header's "format ... e.0".
+  const fs::path file = fs::path(DTF_TEST_DATA_DIR) / "data" / "io" / "openmesh_hang_bad_version.ply";
+  EXPECT_INPUT_ERROR(readTriangleMesh(file), "openmesh_hang_bad_version.ply", "version 'e.0'");
+  fs::path d = freshTestDir();
+  dtf::test::writeAllBytes(d / "count.ply", "ply\nformat ascii 1.0\nelement vertex 4e7\nproperty float x\nend_header\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "count.ply"), "count.ply", "'4e7'");
 }

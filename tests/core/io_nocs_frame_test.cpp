@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "core/io/coord_map.h"
 #include "core/io/depth_encoding.h"
+#include "core/io/frame_warnings.h"
 #include "core/io/gt_file.h"
 #include "core/io/image_file.h"
 #include "core/io/intrinsics_file.h"
@@ -321,4 +322,41 @@ TEST(IoNocsFrame, WriterRefusesInconsistentFrames) {
   EXPECT_FALSE(fs::exists(prefixIn(d) + "_color.png"));  // checked before anything is written
   f = syntheticFrame(64, 48);
   EXPECT_INPUT_ERROR(writeNocsFrame((d / "missing" / "0000").string(), f), "0000_color.png", "folder");
+}
+
+TEST(IoNocsFrame, WarningsSayWhatIsLegalButSuspicious) {
+  fs::path d = freshTestDir();
+  RgbdFrame f = syntheticFrame(64, 48);
+  writeIntrinsicsFile(d / "intrinsics.json", {50, 50, 32, 24, 64, 48});
+  f.depthMm.setTo(0, f.mask == 2);  // instance 2 (laptop) has pixels but no depth
+  writeNocsFrame(prefixIn(d), f);
+  std::vector<std::string> w = frameWarnings(readNocsFrame(prefixIn(d)));
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("instance 3 in meta.txt has no pixel"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("instance 2 (laptop)"), std::string::npos) << w[1];
+  f.depthMm.setTo(0);
+  writeNocsFrame(prefixIn(d), f);
+  w = frameWarnings(readNocsFrame(prefixIn(d)));
+  EXPECT_NE(w.at(0).find("no valid reading"), std::string::npos) << w.at(0);
+}
+
+TEST(IoNocsFrame, PathsWithSpacesAndNonAsciiNames) {
+  fs::path d = freshTestDir() / "my scans" / "küche 台所";
+  fs::create_directories(d);
+  RgbdFrame f = syntheticFrame(64, 48);
+  writeIntrinsicsFile(d / "intrinsics.json", {50, 50, 32, 24, 64, 48});
+  writeNocsFrame((d / "0007").string(), f, DepthEncoding::ThreeChannel);
+  std::vector<std::string> frames = listNocsFrames(d);
+  ASSERT_EQ(frames.size(), 1u);
+  expectSameFrame(f, readNocsFrame(frames[0]));
+  fs::remove(d / "0007_meta.txt");
+  EXPECT_INPUT_ERROR(readNocsFrame(frames[0]), "my scans/küche 台所/0007_meta.txt");
+}
+
+TEST(IoNocsFrame, ReadOnlyFolderIsAClearError) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root: permissions do not stop writes";
+  fs::path d = freshTestDir();
+  fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
+  EXPECT_INPUT_ERROR(writeNocsFrame(prefixIn(d), syntheticFrame(8, 8)), "0000_color.png", "not writable");
+  fs::permissions(d, fs::perms::owner_all);
 }

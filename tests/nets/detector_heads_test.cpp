@@ -61,7 +61,7 @@ TEST(DetectorPeaks, EmptyHeatmapGivesNoPeak) {
 TEST(DetectorSegmentation, FusionIsTheProductOfTheTwoSigmoidsAtInputSize) {
   configureTorchThreads(1);
   torch::manual_seed(1);
-  DetectorConfig c = testing::tinyDetectorConfig();
+  DetectorConfig c = toy::tinyDetectorConfig();
   DetectorNet net(c);
   net->eval();
   auto out = net->forward(torch::randn({2, 3, c.inputHeight, c.inputWidth}), torch::randn({2, 2, c.inputHeight, c.inputWidth}));

@@ -8,7 +8,7 @@
 #include "core/nets/detector_config.h"
 #include "core/nets/detector_dataset.h"
 
-namespace dtf::nets::testing {
+namespace dtf::nets::toy {
 
 inline DetectorConfig tinyDetectorConfig() {
   DetectorConfig c;
@@ -59,4 +59,4 @@ inline DetectorFrame toyFrame(const DetectorConfig& c, const std::vector<ToyBox>
   return f;
 }
 
-}  // namespace dtf::nets::testing
+}  // namespace dtf::nets::toy

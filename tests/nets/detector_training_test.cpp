@@ -14,8 +14,8 @@
 #include "detector_toy_frames.h"
 
 using namespace dtf::nets;
-using dtf::nets::testing::tinyDetectorConfig;
-using dtf::nets::testing::toyFrame;
+using dtf::nets::toy::tinyDetectorConfig;
+using dtf::nets::toy::toyFrame;
 
 namespace {
 std::vector<DetectorFrame> oneToyFrame(const DetectorConfig& c) {

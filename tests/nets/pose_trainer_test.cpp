@@ -9,6 +9,7 @@
 #include "core/nets/pose_inference.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/pose_trainer.h"
+#include "core/nets/pose_training_data.h"
 #include "tests/nets/pose_test_objects.h"
 
 using namespace dtf;

@@ -1,0 +1,35 @@
+// `dtf shapes sheet --out screenshots/shapes.png [--per-category 5] [--seed 1] [--cell 240]`: the
+// contact sheet of the procedural category shapes (train instances of the given instance-set seed).
+#include <iostream>
+
+#include "app/cli/command.h"
+#include "app/cli/shapes_sheet.h"
+#include "render/png_file.h"
+
+namespace dtf::cli {
+namespace {
+
+struct ShapesSheetArgs {
+  std::string out = "screenshots/shapes.png";
+  int perCategory = 5, cellPx = 240;
+  uint64_t seed = 1;
+};
+
+void registerShapes(CLI::App& app) {
+  CLI::App* shapes = app.add_subcommand("shapes", "the procedural category shapes");
+  shapes->require_subcommand(1);
+  auto a = std::make_shared<ShapesSheetArgs>();
+  CLI::App* sheet = shapes->add_subcommand("sheet", "render a contact sheet: one row per category");
+  sheet->add_option("--out", a->out, "PNG to write");
+  sheet->add_option("--per-category", a->perCategory, "instances per row")->check(CLI::Range(1, 20));
+  sheet->add_option("--seed", a->seed, "instance-set seed");
+  sheet->add_option("--cell", a->cellPx, "pixels per picture")->check(CLI::Range(64, 1024));
+  sheet->callback([a] {
+    render::writePng(a->out, renderShapeSheet(a->perCategory, a->seed, a->cellPx));
+    std::cout << "wrote " << a->out << "\n";
+  });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerShapes)
+}  // namespace dtf::cli

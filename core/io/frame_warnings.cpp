@@ -1,0 +1,33 @@
+#include "core/io/frame_warnings.h"
+
+#include <array>
+#include <opencv2/core.hpp>
+
+namespace dtf {
+
+std::vector<std::string> frameWarnings(const RgbdFrame& frame) {
+  std::vector<std::string> out;
+  const std::string at = frame.prefix + ": ";
+  if (frame.intrinsicsSource.kind != IntrinsicsSource::Kind::File)
+    out.push_back(at + "intrinsics are the " + frame.intrinsicsSource.describe());
+  if (!frame.depthMm.empty() && cv::countNonZero(frame.depthMm) == 0) out.push_back(at + "depth image has no valid reading (all zero)");
+  for (int id : frame.instancesWithoutPixels)
+    out.push_back(at + "instance " + std::to_string(id) + " in meta.txt has no pixel in the mask (fully occluded?)");
+  if (frame.mask.empty() || frame.depthMm.size() != frame.mask.size()) return out;
+  std::array<int, 256> pixels{}, withDepth{};
+  for (int v = 0; v < frame.mask.rows; ++v) {
+    const uint8_t* m = frame.mask.ptr<uint8_t>(v);
+    const uint16_t* d = frame.depthMm.ptr<uint16_t>(v);
+    for (int u = 0; u < frame.mask.cols; ++u) {
+      ++pixels[m[u]];
+      if (d[u] > 0) ++withDepth[m[u]];
+    }
+  }
+  for (const MetaEntry& e : frame.meta)
+    if (pixels[e.instanceId] > 0 && withDepth[e.instanceId] == 0)
+      out.push_back(at + "instance " + std::to_string(e.instanceId) + " (" + categoryName(e.category) + ") has " +
+                    std::to_string(pixels[e.instanceId]) + " mask pixels but no valid depth in them");
+  return out;
+}
+
+}  // namespace dtf

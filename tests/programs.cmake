@@ -1,0 +1,30 @@
+# Tests that run the real programs (included by tests/CMakeLists.txt), and the render benchmark.
+
+# The viewer's frame loop is a library; the app tests step it headless.
+if(TARGET dtf_app_tests AND TARGET dtf_viewer)
+  target_link_libraries(dtf_app_tests PRIVATE dtf_viewer)
+endif()
+
+if(TARGET dtf-viewer)
+  # The real window path: GLFW needs an X display, so it runs inside a virtual one.
+  find_program(DTF_XVFB_RUN xvfb-run)
+  if(DTF_XVFB_RUN)
+    add_test(NAME viewer.window_30_frames COMMAND ${DTF_XVFB_RUN} -a $<TARGET_FILE:dtf-viewer> --frames 30 --size 800x500)
+    set_tests_properties(viewer.window_30_frames PROPERTIES TIMEOUT 120)
+  endif()
+  # Headless: writes a screenshot; a second test checks that the file is there and is a PNG.
+  set(DTF_VIEWER_SHOT ${CMAKE_CURRENT_BINARY_DIR}/viewer-headless.png)
+  add_test(NAME viewer.headless_screenshot
+           COMMAND $<TARGET_FILE:dtf-viewer> --headless --frames 5 --size 640x400 --screenshot ${DTF_VIEWER_SHOT})
+  set_tests_properties(viewer.headless_screenshot PROPERTIES TIMEOUT 120 FIXTURES_SETUP viewer_shot)
+  add_test(NAME viewer.headless_screenshot_is_png
+           COMMAND ${CMAKE_COMMAND} -DFILE=${DTF_VIEWER_SHOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/render/bench/check_png.cmake)
+  set_tests_properties(viewer.headless_screenshot_is_png PROPERTIES FIXTURES_REQUIRED viewer_shot)
+  add_test(NAME viewer.rejects_bad_size COMMAND $<TARGET_FILE:dtf-viewer> --headless --size 12by7)
+  set_tests_properties(viewer.rejects_bad_size PROPERTIES WILL_FAIL TRUE)
+endif()
+
+# Not a test: `dtf_render_bench` times offscreen frames (run it by hand; timings are not asserted).
+add_executable(dtf_render_bench ${CMAKE_CURRENT_SOURCE_DIR}/render/bench/render_bench.cpp)
+target_link_libraries(dtf_render_bench PRIVATE dtf_render dtf_core)
+target_include_directories(dtf_render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
