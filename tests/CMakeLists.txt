@@ -31,3 +31,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake OPTIONAL)
 # Benchmarks: programs that print timings, not tests (timings are not asserted anywhere).
 add_executable(dtf_bench_marching_cubes ${CMAKE_CURRENT_SOURCE_DIR}/bench/marching_cubes_bench.cpp)
 target_link_libraries(dtf_bench_marching_cubes PRIVATE dtf_core)
+
+# libFuzzer targets of the file readers (scripts/fuzz.sh): clang only, with -DDTF_FUZZ=ON.
+if(DTF_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)
+endif()

@@ -33,7 +33,7 @@ TEST(ViewerState, ResetAndSensorViewSetTheCamera) {
 
 TEST(ViewerApp, HeadlessFramesLookRight) {
   DTF_REQUIRE_GL();
-  auto host = makeHeadlessHost(480, 300);
+  auto host = makeHeadlessHost(520, 340);
   SceneView scene;
   ViewerOptions options;
   options.framePrefix = "scenes/test/0000";

@@ -33,22 +33,35 @@ int main(int argc, char** argv) {
   const Eigen::Matrix4f pose = test::pose({0.3f, 0.4f, 0.f}, {0.f, 0.f, 0.8f}, 0.25f);  // ~ half the image
 
   using Clock = std::chrono::steady_clock;
-  std::vector<double> drawMs, fullMs;
+  std::vector<double> drawMs, fullMs, readMs[4];
   for (int i = 0; i < frames + 3; ++i) {  // 3 warm-up frames (shader compile, first upload)
     auto t0 = Clock::now();
     renderer.clear();
     renderer.drawMesh(gpu, pose, 1);
     gl::Finish();
     auto t1 = Clock::now();
-    cv::Mat c = renderer.readColor(), d = renderer.readDepthMetres(), ids = renderer.readIds(),
-            a = renderer.readAttribute();
+    auto tc = Clock::now();
+    cv::Mat c = renderer.readColor();
+    auto td = Clock::now();
+    cv::Mat d = renderer.readDepthMetres();
+    auto ti = Clock::now();
+    cv::Mat ids = renderer.readIds();
+    auto ta = Clock::now();
+    cv::Mat a = renderer.readAttribute();
     auto t2 = Clock::now();
     if (i < 3) continue;
+    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    readMs[0].push_back(ms(tc, td));
+    readMs[1].push_back(ms(td, ti));
+    readMs[2].push_back(ms(ti, ta));
+    readMs[3].push_back(ms(ta, t2));
     drawMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     fullMs.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
   }
   std::printf("context: %s\n", context->description().c_str());
   std::printf("640x480, %d triangles, %d frames: median clear+draw %.2f ms, with 4 read-backs %.2f ms\n",
               gpu.triangleCount(), frames, median(drawMs), median(fullMs));
+  std::printf("median read-back: colour %.2f ms, depth %.2f ms, ids %.2f ms, attribute %.2f ms\n", median(readMs[0]),
+              median(readMs[1]), median(readMs[2]), median(readMs[3]));
   return 0;
 }
