@@ -15,6 +15,8 @@
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/io/gltf_export.h"
+#include "core/io/gltf_scene.h"
 #include "core/io/mesh_file.h"
 #include "core/nets/field_code_inference.h"
 #include "core/nets/field_model_io.h"
@@ -70,8 +72,12 @@ nets::FieldCode chooseCode(nets::FieldModel& model, const FieldArgs& a) {
 
 void writeMesh(const std::string& file, const TriangleMesh& mesh) {
   std::string ext = std::filesystem::path(file).extension().string();
-  if (ext == ".glb" || ext == ".gltf")
-    throw InputError(file, "glTF output is not available in this build yet: use .ply or .obj");
+  if (ext == ".glb" || ext == ".gltf") {
+    GltfScene scene;  // canonical frame, written as is (+y up)
+    scene.nodes.push_back({"field_mesh", Eigen::Matrix4d::Identity(), mesh});
+    exportGltf(file, scene);
+    return;
+  }
   writeTriangleMesh(file, mesh);
 }
 
@@ -260,7 +266,7 @@ void registerField(CLI::App& app) {
   mesh->add_option("--t", a->t, "blend weight 0..1 for --interpolate");
   mesh->add_option("--res", a->resolution, "cells per axis (8 * 2^k for the sparse hierarchy)");
   mesh->add_flag("--dense", a->dense, "dense marching cubes instead of sparse");
-  mesh->add_option("--out", a->out, "mesh file (.ply, .obj)")->required();
+  mesh->add_option("--out", a->out, "mesh file (.glb, .gltf, .ply, .obj)")->required();
   mesh->callback([a] { runMesh(*a); });
 
   CLI::App* fit = field->add_subcommand("fit", "infer a deformation code from an observed point cloud");

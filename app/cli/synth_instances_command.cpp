@@ -35,7 +35,6 @@ void registerSynthInstances(CLI::App& app) {
     if (sub->get_name() == "synth") synth = sub;
   if (!synth) {
     synth = app.add_subcommand("synth", "generate procedural data");
-    synth->require_subcommand(1);
   }
   auto a = std::make_shared<SynthInstancesArgs>();
   CLI::App* cmd = synth->add_subcommand("instances", "object instances of one split (meshes + SDF samples)");

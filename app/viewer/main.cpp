@@ -15,7 +15,14 @@ int main(int argc, char** argv) {
   app.add_option("--size", size, "Window or picture size, WIDTHxHEIGHT")->capture_default_str();
   app.add_option("--frames", options.frames, "Quit after N frames with status 0 (0: run until closed)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--frame", options.framePrefix, "A NOCS-layout frame to open, e.g. DIR/scenes/test/0000");
+  app.add_option("--frame,input", options.framePrefix,
+                 "A NOCS-layout frame prefix (DIR/scenes/test/0000), a folder of frames or a data set root; "
+                 "default: the bundled demo");
+  app.add_flag("--no-demo", options.noDemo, "Start empty instead of opening the bundled demo");
+  app.add_option("--select", options.select, "Select ground-truth object K after opening");
+  app.add_option("--panel", options.panels, "Show only these panels: scene, frame, image, objects, help")
+      ->check(CLI::IsMember({"scene", "frame", "image", "objects", "help"}));
+  app.add_option("--image", options.imageMode, "Image panel mode")->check(CLI::IsMember({"color", "depth"}));
   try {
     app.parse(argc, argv);
     dtf::viewer::parseSize(size, &options.width, &options.height);
@@ -26,7 +33,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return dtf::viewer::ViewerApp(options).run();
+    return dtf::viewer::ViewerApp(options, /*persistSettings=*/!options.headless).run();
   } catch (const std::exception& e) {
     std::cerr << "dtf-viewer: error: " << e.what() << "\n";
     return 1;

@@ -2,20 +2,34 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
+#include "app/viewer/frame_actions.h"
+#include "app/viewer/scene_view.h"
 #include "app/viewer/shortcuts.h"
 
 namespace dtf::viewer {
+namespace {
+constexpr float kRightColumn = 430.f;  // width of the image/objects column at the right edge
+}
 
 void ScenePanel::draw(ViewerState& state, bool* open) {
   ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(250, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(260, 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Scene", open)) {
     ImGui::End();
     return;
   }
+  ImGui::Checkbox("Points (P)", &state.showPoints);
+  ImGui::SameLine(130);
+  ImGui::Checkbox("Boxes (B)", &state.showBoxes);
+  ImGui::Checkbox("Meshes (M)", &state.showMeshes);
+  ImGui::SameLine(130);
   ImGui::Checkbox("Grid (G)", &state.showGrid);
   ImGui::Checkbox("Axes (A)", &state.showAxes);
-  ImGui::Checkbox("Sensor frustum (F)", &state.showSensor);
+  ImGui::SameLine(130);
+  ImGui::Checkbox("Frustum (F)", &state.showSensor);
+  ImGui::SliderFloat("Point size", &state.pointSizePx, 1.f, 6.f, "%.0f px");
   ImGui::Separator();
   if (ImGui::Button("Reset view (R)")) resetView(state);
   ImGui::SameLine();
@@ -25,16 +39,43 @@ void ScenePanel::draw(ViewerState& state, bool* open) {
 }
 
 void FramePanel::draw(ViewerState& state, bool* open) {
-  ImGui::SetNextWindowPos(ImVec2(10, 200), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(250, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(10, 230), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(260, 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Frame", open)) {
     ImGui::End();
     return;
   }
   if (state.framePrefix.empty())
-    ImGui::TextWrapped("No frame opened (start with --frame PREFIX).");
+    ImGui::TextWrapped("No frame opened: type a frame prefix or a folder below.");
   else
     ImGui::TextWrapped("%s", state.framePrefix.c_str());
+  const int n = static_cast<int>(state.frames.prefixes.size());
+  ImGui::BeginDisabled(n == 0 || state.frames.index == 0);
+  if (ImGui::Button("< Prev")) stepFrame(state, -1);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("%d / %d", n ? state.frames.index + 1 : 0, n);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(n == 0 || state.frames.index + 1 >= n);
+  if (ImGui::Button("Next >")) stepFrame(state, +1);
+  ImGui::EndDisabled();
+
+  char buffer[1024];
+  const size_t len = std::min(pathInput.size(), sizeof(buffer) - 1);
+  std::copy_n(pathInput.c_str(), len, buffer);
+  buffer[len] = 0;
+  ImGui::SetNextItemWidth(-50);
+  const bool entered = ImGui::InputTextWithHint("##path", "prefix or folder", buffer, sizeof(buffer),
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+  pathInput = buffer;
+  ImGui::SameLine();
+  if ((ImGui::Button("Open") || entered) && !pathInput.empty()) openInput(state, pathInput);
+  if (!state.settings.recent.empty() && ImGui::TreeNode("Recent")) {
+    for (const std::string& r : std::vector<std::string>(state.settings.recent))
+      if (ImGui::Selectable(r.c_str())) openInput(state, r);
+    ImGui::TreePop();
+  }
+  ImGui::Separator();
   const CameraIntrinsics& k = state.sensor;
   ImGui::Text("Sensor %dx%d, f %.1f/%.1f", k.width, k.height, k.fx, k.fy);
   ImGui::Text("Frame %ld, %.1f ms", state.frameNumber, 1000.f * state.frameSeconds);
@@ -42,8 +83,85 @@ void FramePanel::draw(ViewerState& state, bool* open) {
   ImGui::End();
 }
 
+void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kRightColumn - 10, 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kRightColumn, 0), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Image", open)) {
+    ImGui::End();
+    return;
+  }
+  int mode = static_cast<int>(state.imageMode);
+  ImGui::RadioButton("Colour", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Depth (V)", &mode, 1);
+  state.imageMode = static_cast<ImageMode>(mode);
+  ImGui::SameLine();
+  ImGui::Checkbox("Masks", &state.imageMasks);
+  ImGui::SameLine();
+  ImGui::Checkbox("GT boxes", &state.imageBoxes);
+  const ImageTexture& image = scene.frameImage(state);
+  if (image.empty()) {
+    ImGui::TextUnformatted("No frame.");
+  } else {
+    const float w = ImGui::GetContentRegionAvail().x;
+    ImGui::Image(image.imguiId(), ImVec2(w, w * image.height() / image.width()));
+    if (state.imageMode == ImageMode::Depth && state.scene) {
+      ImGui::Text("%.2f m", state.scene->depthMinM);
+      ImGui::SameLine();
+      const ImageTexture& legend = scene.depthLegend();
+      ImGui::Image(legend.imguiId(), ImVec2(w - 130, 12));
+      ImGui::SameLine();
+      ImGui::Text("%.2f m", state.scene->depthMaxM);
+    }
+  }
+  ImGui::End();
+}
+
+void ObjectsPanel::draw(ViewerState& state, bool* open) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kRightColumn - 10, 400), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kRightColumn, 0), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Objects", open)) {
+    ImGui::End();
+    return;
+  }
+  if (!state.scene || state.scene->groundTruth.empty()) {
+    ImGui::TextUnformatted(state.scene ? "This frame has no ground truth (gt.json)." : "No frame.");
+    ImGui::End();
+    return;
+  }
+  ImGui::TextUnformatted("Ground truth (green boxes); click a row to select.");
+  if (ImGui::BeginTable("gt", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
+    ImGui::TableSetupColumn("category");
+    ImGui::TableSetupColumn("size (cm)");
+    ImGui::TableSetupColumn("model");
+    ImGui::TableHeadersRow();
+    const auto& objects = state.scene->groundTruth;
+    for (size_t k = 0; k < objects.size(); ++k) {
+      const SceneObject& o = objects[k];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      char label[16];
+      std::snprintf(label, sizeof(label), "%zu", k);
+      if (ImGui::Selectable(label, state.selected == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
+        selectObject(state, state.selected == static_cast<int>(k) ? -1 : static_cast<int>(k));
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(categoryName(o.category).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f x %.1f x %.1f", 100 * o.pose.size.x(), 100 * o.pose.size.y(), 100 * o.pose.size.z());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(o.model.empty() ? "-" : o.model.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::TextDisabled("Detect (pipeline) is not in the viewer yet.");
+  ImGui::End();
+}
+
 void HelpPanel::draw(ViewerState&, bool* open) {
-  ImGui::SetNextWindowPos(ImVec2(270, 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(280, 30), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Help", open, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
@@ -52,6 +170,20 @@ void HelpPanel::draw(ViewerState&, bool* open) {
   ImGui::Separator();
   for (const Shortcut& s : shortcuts()) ImGui::Text("%-14s %s", s.keys, s.action);
   ImGui::End();
+}
+
+void drawErrorPopup(ViewerState& state) {
+  if (!state.error.empty() && !ImGui::IsPopupOpen("Cannot open")) ImGui::OpenPopup("Cannot open");
+  ImGui::SetNextWindowSize(ImVec2(480, 0), ImGuiCond_Appearing);
+  if (ImGui::BeginPopupModal("Cannot open", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::TextWrapped("%s", state.error.c_str());
+    ImGui::TextDisabled("The previous scene stays open.");
+    if (ImGui::Button("OK", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+      state.error.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
 }
 
 }  // namespace dtf::viewer

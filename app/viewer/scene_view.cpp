@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "app/viewer/frame_images.h"
+#include "core/geometry/object_pose.h"
 #include "render/pinhole_projection.h"
 
 namespace dtf::viewer {
@@ -21,27 +23,39 @@ render::GpuLines makeGrid() {
   return render::GpuLines(ends, colors);
 }
 
+const Eigen::Vector3f kAxisColors[3] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.2f}, {0.25f, 0.45f, 1.f}};
+
 render::GpuLines makeAxes() {
   const float l = 0.25f;
-  return render::GpuLines({{0, 0, 0}, {l, 0, 0}, {0, 0, 0}, {0, l, 0}, {0, 0, 0}, {0, 0, l}},
-                          {{0.9f, 0.2f, 0.2f}, {0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.2f}, {0.2f, 0.8f, 0.2f},
-                           {0.25f, 0.45f, 1.f}, {0.25f, 0.45f, 1.f}});
+  std::vector<Eigen::Vector3f> ends, colors;
+  for (int a = 0; a < 3; ++a) {
+    ends.push_back(Eigen::Vector3f::Zero());
+    ends.push_back(Eigen::Vector3f::Unit(a) * l);
+    colors.insert(colors.end(), {kAxisColors[a], kAxisColors[a]});
+  }
+  return render::GpuLines(ends, colors);
 }
 
 // The sensor's viewing frustum to 0.3 m: its image corners back-projected.
-render::GpuLines makeSensor(const CameraIntrinsics& k) {
+std::vector<Eigen::Vector3f> sensorEnds(const CameraIntrinsics& k) {
   const float z = 0.3f;
   std::vector<Eigen::Vector3f> corners;
   for (auto [u, v] : {std::pair{-0.5, -0.5}, {k.width - 0.5, -0.5}, {k.width - 0.5, k.height - 0.5}, {-0.5, k.height - 0.5}})
     corners.push_back(k.backProject(u, v, z).cast<float>());
   std::vector<Eigen::Vector3f> ends;
   for (int i = 0; i < 4; ++i) ends.insert(ends.end(), {Eigen::Vector3f::Zero(), corners[i], corners[i], corners[(i + 1) % 4]});
-  return render::GpuLines(ends);
+  return ends;
 }
+
+Eigen::Vector3f toRgb(const cv::Scalar& bgr) {
+  return Eigen::Vector3f(bgr[2] / 255.f, bgr[1] / 255.f, bgr[0] / 255.f);
+}
+
+const Eigen::Vector3f kGroundTruthGreen(0.2f, 0.9f, 0.3f), kSelectedYellow(1.f, 0.85f, 0.1f);
 
 }  // namespace
 
-SceneView::SceneView() : grid_(makeGrid()), axes_(makeAxes()), sensor_(makeSensor(CameraIntrinsics::camera25())) {}
+SceneView::SceneView() : grid_(makeGrid()), axes_(makeAxes()), sensor_(sensorEnds(CameraIntrinsics::camera25())) {}
 
 void SceneView::handleInput(ViewerState& state, float focalPx) const {
   const ImGuiIO& io = ImGui::GetIO();
@@ -51,7 +65,28 @@ void SceneView::handleInput(ViewerState& state, float focalPx) const {
   if (io.MouseWheel != 0.f) state.camera.zoom(io.MouseWheel);
 }
 
+void SceneView::syncScene(const ViewerState& state) {
+  if (sceneVersion_ == state.sceneVersion) return;
+  sceneVersion_ = state.sceneVersion;
+  meshes_.clear();
+  if (!state.scene) return;
+  cloud_.update(state.scene->cloud);
+  sensor_.update(sensorEnds(state.sensor));
+  std::vector<Eigen::Vector3f> ends, colors;
+  for (const SceneObject& o : state.scene->groundTruth) {
+    for (int a = 0; a < 3; ++a) {
+      ends.push_back(o.pose.t.cast<float>());
+      ends.push_back((o.pose.t + o.pose.R.col(a) * (0.5 * o.pose.size[a] + 0.02)).cast<float>());
+      colors.insert(colors.end(), {kAxisColors[a], kAxisColors[a]});
+    }
+    meshes_.push_back(std::make_unique<render::GpuMesh>());
+    if (!o.mesh.vertices.empty()) meshes_.back()->update(o.mesh);
+  }
+  objectAxes_.update(ends, colors);
+}
+
 void SceneView::draw(render::OffscreenRenderer& renderer, const ViewerState& state) {
+  syncScene(state);
   renderer.setCamera(render::intrinsicsForFov(renderer.width(), renderer.height(), kVerticalFovDegrees), 0.01f, 50.f);
   renderer.setBackground({0.13f, 0.14f, 0.16f});
   renderer.clear();
@@ -59,6 +94,51 @@ void SceneView::draw(render::OffscreenRenderer& renderer, const ViewerState& sta
   if (state.showGrid) renderer.drawLines(grid_, worldToCamera, 1.f);
   if (state.showAxes) renderer.drawLines(axes_, worldToCamera, 3.f);
   if (state.showSensor) renderer.drawLines(sensor_, worldToCamera, 1.5f, -1, Eigen::Vector3f(0.95f, 0.8f, 0.3f));
+  if (!state.scene) return;
+  if (state.showPoints && cloud_.size() > 0) renderer.drawPoints(cloud_, worldToCamera, state.pointSizePx);
+  const auto& objects = state.scene->groundTruth;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    const SceneObject& o = objects[k];
+    if (state.showMeshes && k < meshes_.size() && meshes_[k]->triangleCount() > 0) {
+      render::MeshStyle style;
+      style.color = toRgb(instanceColor(o.instanceId));
+      renderer.drawMesh(*meshes_[k], worldToCamera * similarityTransform(o.pose).cast<float>(), static_cast<int>(k), style);
+    }
+    if (state.showBoxes) {
+      Eigen::Matrix4f boxToWorld = Eigen::Matrix4f::Identity();
+      boxToWorld.topLeftCorner<3, 3>() = o.pose.R.cast<float>();
+      boxToWorld.topRightCorner<3, 1>() = o.pose.t.cast<float>();
+      const bool selected = static_cast<int>(k) == state.selected;
+      renderer.drawBoxLines(worldToCamera * boxToWorld, o.pose.size.cast<float>(),
+                            selected ? kSelectedYellow : kGroundTruthGreen, selected ? 4.f : 2.f, static_cast<int>(k));
+    }
+  }
+  if (state.showBoxes && objectAxes_.segmentCount() > 0) renderer.drawLines(objectAxes_, worldToCamera, 2.5f);
+}
+
+const ImageTexture& SceneView::frameImage(const ViewerState& state) {
+  if (!state.scene) return image_;
+  const long key = (((state.sceneVersion * 2 + (state.imageMode == ImageMode::Depth)) * 2 + state.imageMasks) * 2 +
+                    state.imageBoxes) * 1024 + (state.selected + 1);
+  if (key == imageKey_ && !image_.empty()) return image_;
+  imageKey_ = key;
+  const FrameScene& s = *state.scene;
+  cv::Mat picture = state.imageMode == ImageMode::Depth
+                        ? colorizeDepth(s.frame.depthMm, s.depthMinM, s.depthMaxM)
+                        : (state.imageMasks ? overlayMasks(s.frame.colorBgr, s.frame.mask) : s.frame.colorBgr.clone());
+  if (state.imageBoxes)
+    for (size_t k = 0; k < s.groundTruth.size(); ++k) {
+      const bool selected = static_cast<int>(k) == state.selected;
+      drawProjectedBox(picture, s.groundTruth[k].pose, s.frame.intrinsics,
+                       selected ? cv::Scalar(25, 215, 255) : cv::Scalar(80, 230, 50), selected ? 3 : 2);
+    }
+  image_.upload(picture);
+  return image_;
+}
+
+const ImageTexture& SceneView::depthLegend() {
+  if (legend_.empty()) legend_.upload(dtf::viewer::depthLegend(256, 12));
+  return legend_;
 }
 
 }  // namespace dtf::viewer

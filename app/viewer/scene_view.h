@@ -1,7 +1,14 @@
-// The viewer's 3D view: mouse orbit/pan/zoom of the state's camera, and the drawing of the
-// scene layers (ground grid, axes, the sensor's frustum; frames, boxes and meshes as they land).
+// The viewer's GPU side: mouse orbit/pan/zoom of the state's camera and the drawing of the 3D
+// layers (ground grid, axes, the sensor's frustum, the frame's point cloud, its boxes with their
+// axes and its meshes at their poses), plus the image panel's texture. GPU copies follow
+// state.sceneVersion.
 #pragma once
+#include <memory>
+#include <vector>
+
+#include "app/viewer/image_texture.h"
 #include "app/viewer/viewer_state.h"
+#include "render/gpu_mesh.h"
 #include "render/gpu_point_cloud.h"
 #include "render/offscreen_renderer.h"
 
@@ -16,11 +23,23 @@ class SceneView {
   void handleInput(ViewerState& state, float focalPx) const;
   // Clears and draws every visible layer into `renderer` through the state's orbit camera.
   void draw(render::OffscreenRenderer& renderer, const ViewerState& state);
+  // The image panel's picture (colour with masks and boxes, or colour-mapped depth), re-made when
+  // the scene, the mode, a layer toggle or the selection changed. Empty without a scene.
+  const ImageTexture& frameImage(const ViewerState& state);
+  const ImageTexture& depthLegend();
 
   static constexpr float kVerticalFovDegrees = 50.f;
 
  private:
+  void syncScene(const ViewerState& state);
+
   render::GpuLines grid_, axes_, sensor_;
+  render::GpuPointCloud cloud_;
+  render::GpuLines objectAxes_;
+  std::vector<std::unique_ptr<render::GpuMesh>> meshes_;  // not movable: GL objects
+  long sceneVersion_ = -1;
+  ImageTexture image_, legend_;
+  long imageKey_ = -1;
 };
 
 }  // namespace dtf::viewer

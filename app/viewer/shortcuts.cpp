@@ -2,29 +2,44 @@
 
 #include <imgui.h>
 
+#include "app/viewer/frame_actions.h"
+
 namespace dtf::viewer {
 namespace {
-constexpr int kEscape = 256, kF1 = 290;  // GLFW_KEY_ESCAPE, GLFW_KEY_F1
+// GLFW key codes (the ImGui GLFW backend indexes KeysDown by them).
+constexpr int kEscape = 256, kPageUp = 266, kPageDown = 267, kF1 = 290;
 }
 
 const std::vector<Shortcut>& shortcuts() {
   static const std::vector<Shortcut> table = {
-      {'R', "R", "reset the view"},          {'C', "C", "view from the sensor"},
-      {'G', "G", "toggle the grid"},         {'A', "A", "toggle the axes"},
+      {kPageUp, "PageUp", "previous frame"},   {kPageDown, "PageDown", "next frame"},
+      {'R', "R", "reset the view"},            {'C', "C", "view from the sensor"},
+      {'P', "P", "toggle the point cloud"},    {'B', "B", "toggle the boxes"},
+      {'M', "M", "toggle the meshes"},         {'V', "V", "image: colour / depth"},
+      {'G', "G", "toggle the grid"},           {'A', "A", "toggle the axes"},
       {'F', "F", "toggle the sensor frustum"}, {kF1, "F1", "toggle this help"},
       {kEscape, "Esc", "quit"},
   };
   return table;
 }
 
-void resetView(ViewerState& state) { state.camera = ViewerState::defaultCamera(); }
+void resetView(ViewerState& state) {
+  state.camera = state.scene ? cameraForScene(*state.scene) : ViewerState::defaultCamera();
+}
 void snapToSensor(ViewerState& state) { state.camera.snapToSensor(1.f); }
 
 bool handleShortcuts(ViewerState& state, bool* helpOpen) {
   if (ImGui::GetIO().WantTextInput) return false;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (ImGui::IsKeyPressed(kPageUp, true)) stepFrame(state, -1);
+  if (ImGui::IsKeyPressed(kPageDown, true)) stepFrame(state, +1);
   if (pressed('R')) resetView(state);
   if (pressed('C')) snapToSensor(state);
+  if (pressed('P')) state.showPoints = !state.showPoints;
+  if (pressed('B')) state.showBoxes = !state.showBoxes;
+  if (pressed('M')) state.showMeshes = !state.showMeshes;
+  if (pressed('V'))
+    state.imageMode = state.imageMode == ImageMode::Color ? ImageMode::Depth : ImageMode::Color;
   if (pressed('G')) state.showGrid = !state.showGrid;
   if (pressed('A')) state.showAxes = !state.showAxes;
   if (pressed('F')) state.showSensor = !state.showSensor;

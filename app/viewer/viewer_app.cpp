@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "app/viewer/frame_actions.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/viewer_host.h"
@@ -13,23 +14,62 @@
 
 namespace dtf::viewer {
 
-ViewerApp::ViewerApp(ViewerOptions options) : options_(std::move(options)) {
-  state_.framePrefix = options_.framePrefix;
-  if (!state_.framePrefix.empty()) state_.status = "Frame loading arrives with the io library (issue 8).";
+ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std::move(options)) {
+  state_.persistSettings = persistSettings;
+  if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");
+  if (!options_.framePrefix.empty()) {
+    openInput(state_, options_.framePrefix);
+  } else if (!options_.noDemo) {
+    const std::filesystem::path demo = findDemoFolder();
+    if (!demo.empty())
+      openInput(state_, demo.string());
+    else
+      state_.status = "No bundled demo (assets/demo) found: open a frame or a folder.";
+  }
+  selectObject(state_, options_.select);
+  if (options_.imageMode == "depth") state_.imageMode = ImageMode::Depth;
+  if (!options_.panels.empty()) {
+    auto wanted = [&](const char* name) {
+      for (const std::string& p : options_.panels)
+        if (p == name) return true;
+      return false;
+    };
+    sceneOpen_ = wanted("scene");
+    frameOpen_ = wanted("frame");
+    imageOpen_ = wanted("image");
+    objectsOpen_ = wanted("objects");
+    helpOpen_ = wanted("help");
+  }
 }
 
 void ViewerApp::drawMenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Previous frame", "PageUp")) stepFrame(state_, -1);
+    if (ImGui::MenuItem("Next frame", "PageDown")) stepFrame(state_, +1);
+    if (ImGui::BeginMenu("Recent", !state_.settings.recent.empty())) {
+      for (const std::string& r : std::vector<std::string>(state_.settings.recent))
+        if (ImGui::MenuItem(r.c_str())) openInput(state_, r);
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Esc")) quit_ = true;
+    ImGui::EndMenu();
+  }
   if (ImGui::BeginMenu("View")) {
     ImGui::MenuItem("Scene", nullptr, &sceneOpen_);
     ImGui::MenuItem("Frame", nullptr, &frameOpen_);
+    ImGui::MenuItem("Image", nullptr, &imageOpen_);
+    ImGui::MenuItem("Objects", nullptr, &objectsOpen_);
     ImGui::MenuItem("Help", "F1", &helpOpen_);
     ImGui::Separator();
     if (ImGui::MenuItem("Reset view", "R")) resetView(state_);
     if (ImGui::MenuItem("Sensor view", "C")) snapToSensor(state_);
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Esc")) quit_ = true;
     ImGui::EndMenu();
+  }
+  if (!state_.framePrefix.empty()) {
+    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(state_.framePrefix.c_str()).x - 20);
+    ImGui::TextDisabled("%s", state_.framePrefix.c_str());
   }
   ImGui::EndMainMenuBar();
 }
@@ -42,7 +82,10 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   // Panels.
   if (sceneOpen_) scenePanel_.draw(state_, &sceneOpen_);
   if (frameOpen_) framePanel_.draw(state_, &frameOpen_);
+  if (imageOpen_) imagePanel_.draw(state_, scene, &imageOpen_);
+  if (objectsOpen_) objectsPanel_.draw(state_, &objectsOpen_);
   if (helpOpen_) helpPanel_.draw(state_, &helpOpen_);
+  drawErrorPopup(state_);
   // Scene.
   render::OffscreenRenderer& renderer = host.renderer();
   scene.handleInput(state_, static_cast<float>(render::intrinsicsForFov(renderer.width(), renderer.height(),
@@ -59,7 +102,8 @@ int ViewerApp::run() {
   std::unique_ptr<ViewerHost> host;
   if (!options_.headless) {
     try {
-      host = makeWindowHost(options_.width, options_.height);
+      host = makeWindowHost(options_.width, options_.height,
+                            settingsFolder().empty() ? "" : (settingsFolder() / "imgui.ini").string());
     } catch (const render::GlUnavailable& e) {
       std::cerr << "dtf-viewer: no window (" << e.what() << "); rendering headless\n";
       options_.headless = true;
@@ -69,6 +113,7 @@ int ViewerApp::run() {
   if (!host) host = makeHeadlessHost(options_.width, options_.height);
   std::cout << "dtf-viewer: " << (options_.headless ? "headless" : "window") << ", OpenGL "
             << host->context().description() << "\n";
+  if (!state_.error.empty()) std::cerr << "dtf-viewer: " << state_.error << "\n";
   // Headless with no frame count: enough frames for ImGui to lay its windows out.
   const long frames = options_.frames > 0 ? options_.frames : (options_.headless ? 3 : 0);
 

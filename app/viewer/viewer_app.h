@@ -1,6 +1,6 @@
 // The viewer's frame loop, the same with a window and headless. Each frame, in this order:
 //   1. host.beginFrame: input, framebuffer size, ImGui::NewFrame;
-//   2. the user's UI first (menu bar, shortcuts): it may change the data the rest draws;
+//   2. the user's UI first (menu bar, shortcuts, error popup): it may change the data the rest draws;
 //   3. the panels, each draw(state, &open);
 //   4. the scene (camera input, then the 3D layers) into the renderer;
 //   5. host.endFrame: ImGui::Render drawn over the scene, shown in the window;
@@ -17,7 +17,9 @@ class SceneView;
 
 class ViewerApp {
  public:
-  explicit ViewerApp(ViewerOptions options);
+  // Opens options.framePrefix, else the bundled demo (unless options.noDemo); a failure shows in
+  // the error popup. Window mode (persistSettings) reads the recent files.
+  explicit ViewerApp(ViewerOptions options, bool persistSettings = false);
   // Runs until the window closes, Esc, or `frames` frames; returns the exit status.
   int run();
 
@@ -32,8 +34,10 @@ class ViewerApp {
   ViewerState state_;
   ScenePanel scenePanel_;
   FramePanel framePanel_;
+  ImagePanel imagePanel_;
+  ObjectsPanel objectsPanel_;
   HelpPanel helpPanel_;
-  bool sceneOpen_ = true, frameOpen_ = true, helpOpen_ = false;
+  bool sceneOpen_ = true, frameOpen_ = true, imageOpen_ = true, objectsOpen_ = true, helpOpen_ = false;
   bool quit_ = false;
 };
 

@@ -1,5 +1,7 @@
 #include "app/viewer/viewer_host.h"
 
+#include <filesystem>
+
 #include "render/glfw_window.h"
 
 namespace dtf::viewer {
@@ -7,8 +9,8 @@ namespace {
 
 class WindowHost final : public ViewerHost {
  public:
-  WindowHost(int width, int height)
-      : window_(width, height, "dtf-viewer"), renderer_(width, height), imgui_(window_.handle()) {}
+  WindowHost(int width, int height, const std::string& iniPath)
+      : window_(width, height, "dtf-viewer"), renderer_(width, height), imgui_(window_.handle(), iniPath) {}
   ~WindowHost() override { window_.makeCurrent(); }
 
   bool beginFrame(float deltaSeconds) override {
@@ -68,7 +70,13 @@ class HeadlessHost final : public ViewerHost {
 
 }  // namespace
 
-std::unique_ptr<ViewerHost> makeWindowHost(int width, int height) { return std::make_unique<WindowHost>(width, height); }
+std::unique_ptr<ViewerHost> makeWindowHost(int width, int height, const std::string& iniPath) {
+  if (!iniPath.empty()) {
+    std::error_code ec;  // no folder: ImGui silently keeps no layout
+    std::filesystem::create_directories(std::filesystem::path(iniPath).parent_path(), ec);
+  }
+  return std::make_unique<WindowHost>(width, height, iniPath);
+}
 std::unique_ptr<ViewerHost> makeHeadlessHost(int width, int height) {
   return std::make_unique<HeadlessHost>(width, height);
 }

@@ -2,6 +2,7 @@
 // scene and ImGui into the same OffscreenRenderer; the window then shows its colour target.
 #pragma once
 #include <memory>
+#include <string>
 
 #include "render/gl_context.h"
 #include "render/imgui_layer.h"
@@ -21,8 +22,9 @@ class ViewerHost {
   virtual const render::GlContext& context() const = 0;
 };
 
-// Throws render::GlUnavailable when no window can open (no display).
-std::unique_ptr<ViewerHost> makeWindowHost(int width, int height);
+// Throws render::GlUnavailable when no window can open (no display). iniPath: where ImGui keeps
+// the window layout between runs (its folder is created); empty keeps none.
+std::unique_ptr<ViewerHost> makeWindowHost(int width, int height, const std::string& iniPath = "");
 // Throws render::GlUnavailable when neither EGL nor OSMesa works.
 std::unique_ptr<ViewerHost> makeHeadlessHost(int width, int height);
 

@@ -1,6 +1,7 @@
 // What the command line asks of dtf-viewer (main.cpp parses it with CLI11).
 #pragma once
 #include <string>
+#include <vector>
 
 namespace dtf::viewer {
 
@@ -9,7 +10,11 @@ struct ViewerOptions {
   std::string screenshotPath;   // written after the last frame
   int width = 1280, height = 800;
   int frames = 0;               // quit after this many frames; 0: when the window closes
-  std::string framePrefix;      // a NOCS-layout frame, e.g. scenes/test/0000 (loaded once core/io lands)
+  std::string framePrefix;      // a NOCS-layout frame prefix, a folder of frames or a data set root
+  bool noDemo = false;          // start empty instead of opening the bundled demo
+  int select = -1;              // ground-truth object to select after opening
+  std::vector<std::string> panels;  // panels to show ("scene", "frame", "image", "objects", "help"); empty: defaults
+  std::string imageMode;        // "color" or "depth"
 };
 
 // "1280x800" -> width, height; throws std::invalid_argument otherwise.

@@ -1,19 +1,41 @@
 // Everything the viewer's panels and its 3D view share: panels read and edit it, the scene view
 // draws from it. One struct so that the UI logic can be tested without a picture.
 #pragma once
+#include <memory>
 #include <string>
 
+#include "app/viewer/frame_list.h"
+#include "app/viewer/frame_scene.h"
+#include "app/viewer/viewer_settings.h"
 #include "core/geometry/camera_intrinsics.h"
 #include "render/orbit_camera.h"
 
 namespace dtf::viewer {
 
+enum class ImageMode { Color, Depth };
+
 struct ViewerState {
   render::OrbitCamera camera = defaultCamera();
   CameraIntrinsics sensor = CameraIntrinsics::camera25();  // the RGB-D camera at the world origin
   bool showGrid = true, showAxes = true, showSensor = true;
-  std::string framePrefix;
-  std::string status;  // one line shown in the status panel
+  // 3D layers of the opened frame.
+  bool showPoints = true, showBoxes = true, showMeshes = true;
+  float pointSizePx = 2.f;
+  // Image panel layers.
+  ImageMode imageMode = ImageMode::Color;
+  bool imageMasks = true, imageBoxes = true;
+
+  std::string framePrefix;  // the frame shown ("" when none)
+  FrameList frames;
+  std::shared_ptr<const FrameScene> scene;  // null until a frame opened
+  long sceneVersion = 0;                    // bumped whenever `scene` changes (GPU copies follow)
+  int selected = -1;                        // index into scene->groundTruth, -1 for none
+
+  std::string error;   // shown in a modal popup until dismissed; the previous scene stays
+  std::string status;  // one line shown in the frame panel
+  ViewerSettings settings;
+  bool persistSettings = false;  // window mode: recent files are saved
+
   long frameNumber = 0;
   float frameSeconds = 0.f;
 

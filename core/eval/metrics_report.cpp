@@ -8,19 +8,19 @@ namespace dtf {
 
 namespace {
 
-nlohmann::json metricValues(const std::array<double, kNumMetrics>& values) {
-  nlohmann::json j = nlohmann::json::object();
+nlohmann::ordered_json metricValues(const std::array<double, kNumMetrics>& values) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (int m = 0; m < kNumMetrics; ++m) j[metricDefinitions()[m].key] = values[m];
   return j;
 }
 
 }  // namespace
 
-nlohmann::json metricsToJson(const NocsMetrics& metrics) {
-  nlohmann::json j;
+nlohmann::ordered_json metricsToJson(const NocsMetrics& metrics) {
+  nlohmann::ordered_json j;
   j["iou_mode"] = iouModeName(metrics.iouMode);
   j["mAP"] = metricValues(metrics.mAP);
-  j["per_category"] = nlohmann::json::object();
+  j["per_category"] = nlohmann::ordered_json::object();
   for (const auto& [c, cm] : metrics.perCategory) j["per_category"][categoryName(c)] = metricValues(cm.ap);
   return j;
 }

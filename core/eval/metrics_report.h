@@ -10,7 +10,7 @@
 
 namespace dtf {
 
-nlohmann::json metricsToJson(const NocsMetrics& metrics);
+nlohmann::ordered_json metricsToJson(const NocsMetrics& metrics);
 // Atomic write of metricsToJson, indented.
 void writeMetricsJson(const std::filesystem::path& file, const NocsMetrics& metrics);
 // One row per category with ground truth (with #gt and #pred), then the mean row.

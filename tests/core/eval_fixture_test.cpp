@@ -15,7 +15,7 @@ TEST(EvalFixture, ExamplePairGivesTheHandComputedPoseMetrics) {
   for (IouMode mode : {IouMode::Exact, IouMode::Aabb, IouMode::Nocs}) {
     const NocsMetrics m = evaluateNocs(gt, pred, mode);
     ASSERT_EQ(m.perCategory.size(), 4u);
-    const nlohmann::json j = metricsToJson(m);
+    const auto j = metricsToJson(m);
     EXPECT_EQ(j["iou_mode"], iouModeName(mode));
     EXPECT_NEAR(j["mAP"]["5deg2cm"].get<double>(), 25, 1e-9) << iouModeName(mode);
     EXPECT_NEAR(j["mAP"]["5deg5cm"].get<double>(), 50, 1e-9);

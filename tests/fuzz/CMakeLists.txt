@@ -25,3 +25,16 @@ foreach(source ${fuzz_sources})
   target_link_libraries(dtf_fuzz_${name} PRIVATE dtf_fuzz_readers)
   target_link_options(dtf_fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The reader and writer unit tests against the same instrumented (ASan+UBSan) readers: a quick
+# sanitizer check of tests/core/io_* without building the whole of dtf_core_tests
+# (scripts/asan-tests.sh does that, with gcc). Not registered with ctest; run it directly.
+file(GLOB reader_tests CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/tests/core/io_*_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/core/atomic_file_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/core/eval_file_test.cpp)
+add_executable(dtf_fuzz_reader_tests ${reader_tests})
+target_link_libraries(dtf_fuzz_reader_tests PRIVATE dtf_fuzz_readers GTest::gtest GTest::gtest_main)
+target_compile_definitions(dtf_fuzz_reader_tests PRIVATE
+  DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DTF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests"
+  DTF_BINARY_DIR="${PROJECT_BINARY_DIR}")

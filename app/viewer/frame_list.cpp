@@ -1,0 +1,83 @@
+#include "app/viewer/frame_list.h"
+
+#include <algorithm>
+#include <system_error>
+
+#include "core/common/error.h"
+#include "core/io/nocs_frame_reader.h"
+
+namespace dtf::viewer {
+namespace fs = std::filesystem;
+namespace {
+
+bool hasFrames(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 10 && name.compare(name.size() - 10, 10, "_color.png") == 0) return true;
+  }
+  return false;
+}
+
+// DIR itself when it holds frames, else DIR/scenes/<split> with "test" preferred (what a user
+// wants to look at), else the first split in name order.
+fs::path framesFolder(const fs::path& dir) {
+  if (hasFrames(dir)) return dir;
+  const fs::path scenes = dir / "scenes";
+  if (hasFrames(scenes / "test")) return scenes / "test";
+  std::vector<fs::path> splits;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(scenes, ec))
+    if (entry.is_directory() && hasFrames(entry.path())) splits.push_back(entry.path());
+  std::sort(splits.begin(), splits.end());
+  return splits.empty() ? fs::path() : splits.front();
+}
+
+}  // namespace
+
+FrameList resolveFrameInput(const std::string& input) {
+  if (input.empty()) throw InputError("(no path)", "nothing to open");
+  const fs::path path(input);
+  std::error_code ec;
+  FrameList list;
+  if (fs::is_directory(path, ec)) {
+    const fs::path folder = framesFolder(path);
+    if (folder.empty())
+      throw InputError(input, "no NOCS-layout frames (NNNN_color.png) here or in scenes/<split>/");
+    list.prefixes = listNocsFrames(folder);
+    return list;
+  }
+  if (!fs::exists(input + "_color.png", ec))
+    throw InputError(input, "neither a folder nor a frame prefix (" + input + "_color.png does not exist)");
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  list.prefixes = listNocsFrames(parent);
+  // listNocsFrames joins the folder and the file stem: compare by the stem so "./0001" and "0001"
+  // find the same frame.
+  const std::string stem = path.filename().string();
+  list.index = 0;
+  for (size_t i = 0; i < list.prefixes.size(); ++i)
+    if (fs::path(list.prefixes[i]).filename().string() == stem) list.index = static_cast<int>(i);
+  if (list.prefixes.empty()) list.prefixes.push_back(input);
+  return list;
+}
+
+fs::path findDemoFolder() {
+  std::vector<fs::path> starts;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) starts.push_back(exe.parent_path());
+  starts.push_back(fs::current_path(ec));
+#ifdef DTF_SOURCE_DIR
+  starts.push_back(DTF_SOURCE_DIR);
+#endif
+  for (fs::path dir : starts) {
+    for (int up = 0; up < 6 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      const fs::path demo = dir / "assets" / "demo";
+      if (fs::is_directory(demo, ec) && !framesFolder(demo).empty()) return demo;
+      if (dir == dir.parent_path()) break;
+    }
+  }
+  return {};
+}
+
+}  // namespace dtf::viewer

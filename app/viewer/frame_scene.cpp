@@ -1,0 +1,62 @@
+#include "app/viewer/frame_scene.h"
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "core/geometry/depth_back_projection.h"
+#include "core/io/mesh_file.h"
+#include "core/io/nocs_frame_reader.h"
+
+namespace dtf::viewer {
+namespace fs = std::filesystem;
+
+std::string findInstanceMesh(const std::string& prefix, const std::string& model) {
+  if (model.empty()) return {};
+  const fs::path root = fs::path(prefix).parent_path().parent_path().parent_path() / "instances";
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) return {};
+  const fs::path split = fs::path(prefix).parent_path().filename();
+  if (fs::exists(root / split / (model + ".ply"), ec)) return (root / split / (model + ".ply")).string();
+  for (const auto& entry : fs::directory_iterator(root, ec))
+    if (entry.is_directory() && fs::exists(entry.path() / (model + ".ply"), ec))
+      return (entry.path() / (model + ".ply")).string();
+  return {};
+}
+
+FrameScene loadFrameScene(const std::string& prefix, int pointStride) {
+  FrameScene scene;
+  scene.frame = readNocsFrame(prefix);
+  const RgbdFrame& f = scene.frame;
+
+  cv::Mat select(f.depthMm.size(), CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < select.rows; v += pointStride)
+    for (int u = 0; u < select.cols; u += pointStride) select.at<uint8_t>(v, u) = 1;
+  std::vector<Eigen::Vector2i> pixels;
+  scene.cloud.points = backProjectDepth(f.depthMm, f.intrinsics, select, &pixels);
+  scene.cloud.colors.reserve(pixels.size());
+  for (const Eigen::Vector2i& p : pixels) {
+    const cv::Vec3b bgr = f.colorBgr.at<cv::Vec3b>(p.y(), p.x());
+    scene.cloud.colors.emplace_back(bgr[2] / 255.f, bgr[1] / 255.f, bgr[0] / 255.f);
+  }
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(f.depthMm, nullptr, &hi);
+  cv::minMaxLoc(f.depthMm, &lo, nullptr, nullptr, nullptr, f.depthMm > 0);
+  scene.depthMinM = static_cast<float>(lo / 1000.0);
+  scene.depthMaxM = static_cast<float>(hi / 1000.0);
+
+  if (f.gt) {
+    for (const GtObject& g : *f.gt) {
+      SceneObject o;
+      o.category = g.category;
+      o.pose = g.pose;
+      o.instanceId = g.instanceId;
+      o.model = g.model;
+      const std::string meshFile = findInstanceMesh(prefix, g.model);
+      if (!meshFile.empty()) o.mesh = readTriangleMesh(meshFile);
+      scene.groundTruth.push_back(std::move(o));
+    }
+  }
+  return scene;
+}
+
+}  // namespace dtf::viewer
