@@ -10,7 +10,7 @@
 namespace dtf::viewer {
 
 // BGR picture of depthMm (CV_16UC1) with OpenCV's TURBO map from minM (blue) to maxM (red);
-// pixels without a reading are black.
+// pixels without a reading are black, readings outside the range clamp to its ends.
 cv::Mat colorizeDepth(const cv::Mat& depthMm, float minM, float maxM);
 
 // A horizontal TURBO colour bar (the depth legend), width x height, BGR.

@@ -1,7 +1,7 @@
 #include "app/viewer/frame_scene.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <opencv2/imgproc.hpp>
 
 #include "core/geometry/depth_back_projection.h"
 #include "core/io/mesh_file.h"
@@ -38,12 +38,21 @@ FrameScene loadFrameScene(const std::string& prefix, int pointStride) {
     const cv::Vec3b bgr = f.colorBgr.at<cv::Vec3b>(p.y(), p.x());
     scene.cloud.colors.emplace_back(bgr[2] / 255.f, bgr[1] / 255.f, bgr[0] / 255.f);
   }
-  double lo = 0, hi = 0;
-  cv::minMaxLoc(f.depthMm, nullptr, &hi);
-  cv::minMaxLoc(f.depthMm, &lo, nullptr, nullptr, nullptr, f.depthMm > 0);
-  scene.depthMinM = static_cast<float>(lo / 1000.0);
-  scene.depthMaxM = static_cast<float>(hi / 1000.0);
-
+  // The colour map's range: the 1st to 99th percentile of the valid readings, so a few far
+  // background pixels (walls metres away) do not squeeze the objects into one colour.
+  std::vector<uint16_t> valid;
+  for (int v = 0; v < f.depthMm.rows; ++v)
+    for (int u = 0; u < f.depthMm.cols; ++u)
+      if (uint16_t d = f.depthMm.at<uint16_t>(v, u)) valid.push_back(d);
+  if (!valid.empty()) {
+    auto at = [&](double q) {
+      auto it = valid.begin() + static_cast<long>(q * (valid.size() - 1));
+      std::nth_element(valid.begin(), it, valid.end());
+      return *it / 1000.f;
+    };
+    scene.depthMinM = at(0.01);
+    scene.depthMaxM = std::max(at(0.99), scene.depthMinM + 0.01f);
+  }
   if (f.gt) {
     for (const GtObject& g : *f.gt) {
       SceneObject o;

@@ -23,7 +23,7 @@ struct FrameScene {
   RgbdFrame frame;
   PointCloud cloud;                    // camera frame, metres, colours 0..1
   std::vector<SceneObject> groundTruth;
-  float depthMinM = 0, depthMaxM = 0;  // range of the valid depth readings
+  float depthMinM = 0, depthMaxM = 0;  // 1st..99th percentile of the valid depth readings
 };
 
 // Reads the frame (core/io), back-projects every `pointStride`-th pixel of each row and column.

@@ -10,7 +10,9 @@
 
 namespace dtf::viewer {
 namespace {
-constexpr float kRightColumn = 430.f;  // width of the image/objects column at the right edge
+// Width of the image/objects column at the right edge: 430 px, less on small windows so the 3D
+// view keeps most of the screen.
+float rightColumn() { return std::min(430.f, 0.36f * ImGui::GetMainViewport()->Size.x); }
 }
 
 void ScenePanel::draw(ViewerState& state, bool* open) {
@@ -85,9 +87,8 @@ void FramePanel::draw(ViewerState& state, bool* open) {
 
 void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kRightColumn - 10, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kRightColumn, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Image", open)) {
+  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - rightColumn() - 10, 30), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Image", open, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
   }
@@ -104,13 +105,13 @@ void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
   if (image.empty()) {
     ImGui::TextUnformatted("No frame.");
   } else {
-    const float w = ImGui::GetContentRegionAvail().x;
+    const float w = rightColumn() - 2 * ImGui::GetStyle().WindowPadding.x;
     ImGui::Image(image.imguiId(), ImVec2(w, w * image.height() / image.width()));
     if (state.imageMode == ImageMode::Depth && state.scene) {
       ImGui::Text("%.2f m", state.scene->depthMinM);
       ImGui::SameLine();
       const ImageTexture& legend = scene.depthLegend();
-      ImGui::Image(legend.imguiId(), ImVec2(w - 130, 12));
+      ImGui::Image(legend.imguiId(), ImVec2(w - 2 * ImGui::CalcTextSize("0.00 m").x - 20, 12));
       ImGui::SameLine();
       ImGui::Text("%.2f m", state.scene->depthMaxM);
     }
@@ -120,8 +121,8 @@ void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
 
 void ObjectsPanel::draw(ViewerState& state, bool* open) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kRightColumn - 10, 400), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kRightColumn, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - rightColumn() - 10, 440), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(rightColumn(), 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Objects", open)) {
     ImGui::End();
     return;

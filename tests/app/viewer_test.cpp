@@ -36,7 +36,7 @@ TEST(ViewerApp, HeadlessFramesLookRight) {
   auto host = makeHeadlessHost(520, 340);
   SceneView scene;
   ViewerOptions options;
-  options.framePrefix = "scenes/test/0000";
+  options.noDemo = true;  // the empty viewer, whatever assets/demo holds
   ViewerApp app(options);
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(app.frame(*host, scene, 1.f / 60.f));
   EXPECT_EQ(app.state().frameNumber, 3);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/error.h"
 #include "core/nets/pose_config.h"
 #include "core/nets/pose_inference.h"
 #include "core/nets/pose_model_io.h"
