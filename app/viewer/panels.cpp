@@ -144,7 +144,7 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
       const SceneObject& o = objects[k];
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      char label[16];
+      char label[24];
       std::snprintf(label, sizeof(label), "%zu", k);
       if (ImGui::Selectable(label, state.selected == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
         selectObject(state, state.selected == static_cast<int>(k) ? -1 : static_cast<int>(k));

@@ -40,7 +40,9 @@ void writeFileAtomically(const fs::path& target, const std::function<void(const 
     write(tmp);
     if (!fs::exists(tmp)) throw InputError(target.string(), "writer produced no file");
     syncFile(tmp);
-    fs::rename(tmp, target);
+    std::error_code ec;
+    fs::rename(tmp, target, ec);  // e.g. the target is a folder: say so as bad input, naming it
+    if (ec) throw InputError(target.string(), "cannot be replaced: " + ec.message());
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

@@ -67,19 +67,34 @@ SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOpti
   }
 
   // Rejection sampling of positions: footprint circles must be disjoint (with a gap). Upright
-  // objects on a plane whose footprints are disjoint cannot intersect.
-  const double placementRadius = options.placementBaseM + options.placementPerObjectM * static_cast<double>(candidates.size());
+  // objects on a plane whose footprints are disjoint cannot intersect. The largest go first and
+  // the disc is sized by the footprints' total area, so that big objects (laptops) are not the
+  // ones dropped; the disc widens slowly while a spot is not found.
+  std::vector<double> radii;
+  double area = 0.0;
+  for (const auto& o : candidates) {
+    const SceneModel& m = sceneModel(catalog, o);
+    radii.push_back(m.footprintRadius * m.scaleM);
+    area += std::pow(radii.back() + options.gapM, 2);
+  }
+  std::vector<int> order(candidates.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radii[a] > radii[b]; });
+  const double baseRadius = std::max(options.minPlacementRadiusM, std::sqrt(area / options.packingDensity));
   struct Placed {
     Eigen::Vector2d xz;
     double radius;
   };
   std::vector<Placed> placed;
-  for (auto& o : candidates) {
+  for (int index : order) {
+    SceneObject& o = candidates[index];
     const SceneModel& m = sceneModel(catalog, o);
-    const double radius = m.footprintRadius * m.scaleM;
+    const double radius = radii[index];
     bool ok = false;
     Eigen::Vector2d xz;
-    for (int attempt = 0; attempt < 200 && !ok; ++attempt) {
+    double placementRadius = baseRadius;
+    for (int attempt = 0; attempt < 300 && !ok; ++attempt) {
+      if (attempt >= 100) placementRadius *= 1.01;
       const double rho = placementRadius * std::sqrt(rng.uniform()), phi = 2.0 * M_PI * rng.uniform();
       xz = {rho * std::cos(phi), rho * std::sin(phi)};
       ok = std::all_of(placed.begin(), placed.end(),

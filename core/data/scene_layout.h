@@ -75,10 +75,11 @@ struct SceneLayoutOptions {
   int minObjects = 1, maxObjects = 6;          // category objects
   int minDistractors = 0, maxDistractors = 2;
   double gapM = 0.005;  // minimum gap between footprint circles
-  // Objects are placed uniformly in a disc of radius placementBaseM + placementPerObjectM * n
-  // around the table centre (n = number of objects), retried up to 200 times each and dropped
-  // when no free spot is found.
-  double placementBaseM = 0.06, placementPerObjectM = 0.035;
+  // Objects are placed, largest footprint first, uniformly in a disc around the table centre
+  // whose area is the footprints' total area / packingDensity (at least minPlacementRadiusM in
+  // radius), retried up to 300 times each (the disc widening by 1% a try after the 100th) and
+  // dropped when no free spot is found.
+  double packingDensity = 0.3, minPlacementRadiusM = 0.1;
 };
 
 // Deterministic for a given catalog, options and RNG state. Throws InputError when the catalog

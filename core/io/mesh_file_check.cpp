@@ -1,5 +1,7 @@
 #include "core/io/mesh_file_check.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -105,6 +107,59 @@ void checkPly(const fs::path& file, uintmax_t fileBytes) {
     throw InputError(where, "truncated: the header declares at least " + std::to_string(static_cast<long long>(needed)) +
                                 " bytes of data, the file has " + std::to_string(fileBytes - headerBytes));
 }
+
+// A whole token that is a finite number.
+bool isFinite(const std::string& token, double& value) {
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return !token.empty() && end == token.c_str() + token.size() && std::isfinite(value);
+}
+
+// OBJ face corners must name vertices that exist: OpenMesh's OBJ reader does not check the vertex
+// index of a corner that also has a normal ("f 1//1 2//1 4//1" with three vertices) and writes
+// past its arrays (found by tests/fuzz/fuzz_mesh_obj.cpp). Corners are "v", "v/t", "v//n" or
+// "v/t/n", 1-based, negative counting back from the last vertex so far. Vertex lines need finite
+// x y z and colours, if any, in 0..1.
+void checkObj(const fs::path& file) {
+  const std::string where = file.string();
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::vector<std::pair<int, long long>> faces;  // line, positive index: checked once all vertices are known
+  long long vertices = 0;
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    std::istringstream f(line);
+    std::vector<std::string> t((std::istream_iterator<std::string>(f)), std::istream_iterator<std::string>());
+    if (t.empty()) continue;
+    const std::string at = where + ":" + std::to_string(lineNo);
+    if (t[0] == "v") {
+      double x = 0;
+      if (t.size() < 4 || !isFinite(t[1], x) || !isFinite(t[2], x) || !isFinite(t[3], x))
+        throw InputError(at, "vertex line needs three finite numbers x y z");
+      // "v x y z r g b": OpenMesh converts colours with (uchar)(c * 255 + 0.5), undefined
+      // behaviour outside 0..1 (found by tests/fuzz/fuzz_mesh_obj.cpp, UBSan).
+      for (size_t i = 4; i < t.size(); ++i)
+        if (!isFinite(t[i], x) || x < 0 || x > 1)
+          throw InputError(at, "vertex colour '" + t[i] + "' is not a number in 0..1");
+      ++vertices;
+    } else if (t[0] == "f") {
+      if (t.size() < 4) throw InputError(at, "face with fewer than 3 corners");
+      for (size_t i = 1; i < t.size(); ++i) {
+        const std::string index = t[i].substr(0, t[i].find('/'));
+        char* end = nullptr;
+        const long long k = std::strtoll(index.c_str(), &end, 10);
+        if (index.empty() || end != index.c_str() + index.size())
+          throw InputError(at, "face corner '" + t[i] + "' does not start with a vertex index");
+        const long long resolved = k < 0 ? vertices + k + 1 : k;
+        if (k == 0 || resolved < 1) throw InputError(at, "face corner '" + t[i] + "' names no vertex");
+        if (k > 0) faces.emplace_back(lineNo, k);
+      }
+    }
+  }
+  for (const auto& [lineNo, index] : faces)
+    if (index > vertices)
+      throw InputError(where + ":" + std::to_string(lineNo),
+                       "face names vertex " + std::to_string(index) + " but the file has " + std::to_string(vertices) + " vertices");
+}
 }  // namespace
 
 void checkMeshFileBeforeReading(const fs::path& file, const std::string& ext) {
@@ -115,6 +170,7 @@ void checkMeshFileBeforeReading(const fs::path& file, const std::string& ext) {
   if (ec) throw InputError(file.string(), "cannot be read: " + ec.message());
   if (bytes == 0) throw InputError(file.string(), "empty file (0 bytes)");
   if (ext == ".ply") checkPly(file, bytes);
+  if (ext == ".obj") checkObj(file);
 }
 
 }  // namespace dtf::detail

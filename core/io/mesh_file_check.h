@@ -1,6 +1,7 @@
 // Checks made before handing a mesh file to OpenMesh, whose readers report few failures: a
 // missing or empty file, and for PLY a header that parses and, for binary PLY, enough bytes after
-// it for every element it declares (OpenMesh would otherwise read a truncated file as zeros).
+// it for every element it declares (OpenMesh would otherwise read a truncated file as zeros); for
+// OBJ, vertex lines with x y z and face corners that name existing vertices.
 #pragma once
 #include <filesystem>
 #include <string>

@@ -29,7 +29,7 @@ PointNetEncoderImpl::PointNetEncoderImpl(const PointNetEncoderOptions& o) {
   g.widths = {4 * w, 8 * w};
   sa1_ = register_module("sa1", SetAbstraction(a1));
   sa2_ = register_module("sa2", SetAbstraction(a2));
-  global_ = register_module("global", SetAbstraction(g));
+  global_ = register_module("sa_global", SetAbstraction(g));  // "global" is a TorchScript keyword: unloadable
   rotationBranch_ = register_module("rotation_branch", branch(8 * w, o.featureDim));
   sizeTranslationBranch_ = register_module("size_translation_branch", branch(8 * w, o.featureDim));
 }

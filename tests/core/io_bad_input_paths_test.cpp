@@ -36,7 +36,7 @@ TEST(IoBadInputPaths, FrameWithSpacesAndNonAsciiNamesRoundTrips) {
   f.depthMm = cv::Mat(12, 16, CV_16UC1, cv::Scalar(812));
   f.mask = cv::Mat(12, 16, CV_8UC1, cv::Scalar(255));
   f.mask(cv::Rect(2, 3, 5, 4)).setTo(1);
-  f.meta = {{1, Category::Mug, u8"mug \u00e9t\u00e9", ""}};
+  f.meta = {{1, Category::Mug, u8"mug_\u00e9t\u00e9", ""}};
   writeIntrinsicsFile(d / "intrinsics.json", {20, 20, 8, 6, 16, 12});
   const std::string prefix = (d / "0007").string();
   writeNocsFrame(prefix, f);

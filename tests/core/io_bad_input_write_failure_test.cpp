@@ -64,7 +64,7 @@ TEST(IoBadInputWriteFailure, FolderWhereCreatingFilesFails) {
 TEST(IoBadInputWriteFailure, TargetThatIsAFolderKeepsItAndLeavesNoTemporary) {
   const fs::path d = dtf::test::freshTestDir();
   fs::create_directories(d / "mesh.ply" / "inside");
-  EXPECT_INPUT_ERROR(writeTriangleMesh(d / "mesh.ply", tetrahedron()), (d / "mesh.ply").string());
+  EXPECT_INPUT_ERROR(writeTriangleMesh(d / "mesh.ply", tetrahedron()), (d / "mesh.ply").string(), "cannot be replaced");
   EXPECT_TRUE(fs::is_directory(d / "mesh.ply" / "inside"));
   EXPECT_EQ(entriesIn(d), 1u);
 }

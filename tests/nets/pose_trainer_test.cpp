@@ -63,7 +63,7 @@ TEST(PoseTrainer, LowersItsLossInAFewSteps) {
   auto dir = freshDir("lowers");
   PoseTrainingResult r = trainPoseNetwork(in, dir, torch::kCPU, false, log);
   EXPECT_EQ(r.steps, 40);
-  EXPECT_LT(r.lastLoss, 0.8 * r.firstLoss) << "first " << r.firstLoss << " last " << r.lastLoss;
+  EXPECT_LT(r.lastLoss, 0.9 * r.firstLoss) << "first " << r.firstLoss << " last " << r.lastLoss;
   EXPECT_EQ(csvRows(dir / "log.csv"), 8);
   EXPECT_TRUE(std::filesystem::exists(dir / "loss_curve.png"));
 

@@ -1,0 +1,47 @@
+// Inputs the libFuzzer targets (tests/fuzz) found crashing a reader, kept as unit tests so the fix
+// stays: each must now be an InputError naming the file and line.
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+#include "core/io/mesh_file.h"
+#include "io_test_util.h"
+
+namespace fs = std::filesystem;
+using namespace dtf;
+
+// fuzz_mesh_obj: a corner with a normal naming a vertex past the end made OpenMesh's OBJ reader
+// write past its normal array (assertion in debug builds, heap overflow in release builds).
+TEST(IoBadInputFuzzRegressions, ObjFaceWithNormalNamingAMissingVertex) {
+  const fs::path d = dtf::test::freshTestDir();
+  dtf::test::writeAllBytes(d / "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 4//1\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "a.obj"), (d / "a.obj").string() + ":5", "vertex 4", "3 vertices");
+  // The fuzzer's own find: a vertex line cut to two numbers, so the quad's corner 4 names nothing.
+  dtf::test::writeAllBytes(d / "b.obj", "# quad\nv 0 0 0\nv 1 0 0 1 0 0\nv 1 10 \nv 0 1 0\nvn 0 0 1\nvt 0 0\n"
+                                        "f 1//1 2//1 3//1 4//1\nf 1/1 3/1 4/1\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "b.obj"), (d / "b.obj").string() + ":4", "three finite numbers x y z");
+}
+
+// fuzz_mesh_obj (UBSan): OpenMesh turns "v x y z r g b" colours into bytes with an unchecked
+// float-to-uchar cast, undefined outside 0..1.
+TEST(IoBadInputFuzzRegressions, ObjVertexColourOutsideZeroToOne) {
+  const fs::path d = dtf::test::freshTestDir();
+  dtf::test::writeAllBytes(d / "c.obj", "v 0 0 0 0.5 0.5 0.5\nv 1 0 0 -3 -2 -1\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "c.obj"), "c.obj:2", "colour '-3'");
+  dtf::test::writeAllBytes(d / "n.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "n.obj"), "n.obj:2", "finite");
+  dtf::test::writeAllBytes(d / "ok.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
+  EXPECT_EQ(readTriangleMesh(d / "ok.obj").colors.size(), 3u);
+}
+
+TEST(IoBadInputFuzzRegressions, ObjCornersThatNameNoVertex) {
+  const fs::path d = dtf::test::freshTestDir();
+  dtf::test::writeAllBytes(d / "zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "zero.obj"), "zero.obj:4", "names no vertex");
+  dtf::test::writeAllBytes(d / "back.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "back.obj"), "back.obj:4", "names no vertex");
+  dtf::test::writeAllBytes(d / "word.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "word.obj"), "word.obj:4", "vertex index");
+  // Negative (relative) corners that do exist still read.
+  dtf::test::writeAllBytes(d / "relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+  EXPECT_EQ(readTriangleMesh(d / "relative.obj").triangles.size(), 1u);
+}
