@@ -32,11 +32,16 @@ cv::Mat incidenceAngles(const cv::Mat& z, const CameraIntrinsics& k) {
       for (int u = 0; u < w; ++u) {
         const float zc = z.at<float>(v, u);
         if (zc <= 0) continue;
+        // Two-pixel differences: the rendered surfaces are flat facets of a few pixels, and a
+        // one-pixel difference of depth rounded in float already tilts the normal visibly.
         auto side = [&](int du, int dv, Eigen::Vector3d& d) {
           const Eigen::Vector3d c = point(u, v);
-          const int u1 = u + du, v1 = v + dv, u0 = u - du, v0 = v - dv;
-          const bool okF = u1 >= 0 && u1 < w && v1 >= 0 && v1 < h && !isStep(zc, z.at<float>(v1, u1));
-          const bool okB = u0 >= 0 && u0 < w && v0 >= 0 && v0 < h && !isStep(zc, z.at<float>(v0, u0));
+          const int u1 = u + 2 * du, v1 = v + 2 * dv, u0 = u - 2 * du, v0 = v - 2 * dv;
+          auto usable = [&](int uu, int vv) {
+            return uu >= 0 && uu < w && vv >= 0 && vv < h && !isStep(zc, z.at<float>(vv, uu)) &&
+                   !isStep(zc, z.at<float>(v + (vv - v) / 2, u + (uu - u) / 2));
+          };
+          const bool okF = usable(u1, v1), okB = usable(u0, v0);
           if (okF && okB) d = point(u1, v1) - point(u0, v0);
           else if (okF) d = point(u1, v1) - c;
           else if (okB) d = c - point(u0, v0);
@@ -152,7 +157,7 @@ SensorImages applyRealSensor(const SceneFrameImages& frame, const CameraIntrinsi
         if (shadow.at<std::uint8_t>(sv, su) || blobs.at<std::uint8_t>(v, u)) continue;
         if (edge.at<std::uint8_t>(sv, su) && chanceEdge < 0.7) continue;
         const double deg = theta.at<float>(sv, su) * 180.0 / M_PI;
-        if (deg > 80.0 || (deg > 65.0 && chanceAngle < (deg - 65.0) / 15.0)) continue;
+        if (deg > 84.0 || (deg > 72.0 && chanceAngle < (deg - 72.0) / 12.0)) continue;
         const double lum = luminance.at<std::uint8_t>(sv, su) / 255.0;
         if (chanceDark < std::clamp((0.14 - lum) / 0.10, 0.0, 1.0)) continue;
         double zn = zs + o.noiseScale * axialNoiseSigmaM(zs, theta.at<float>(sv, su)) * noise;

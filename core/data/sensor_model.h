@@ -13,7 +13,7 @@
 //   - in the projector's shadow: right of every near-to-far step, a strip as wide as the
 //     disparity difference (focal x 7.5 cm baseline x (1/z_near - 1/z_far) pixels), and at
 //     mixed pixels on either side of a step;
-//   - at grazing angles (no reading beyond 80 degrees, a rising chance from 65 degrees);
+//   - at grazing angles (no reading beyond 84 degrees, a rising chance from 72 degrees);
 //   - on dark surfaces (the projected pattern is not seen: chance rising as luminance drops
 //     below 0.14);
 //   - in random dropout blobs (0-3 ragged ellipses of 4-25 px radius, for specular spots and

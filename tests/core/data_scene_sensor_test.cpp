@@ -3,6 +3,7 @@
 // grazing angles and behind steps, and is the same for the same seed.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "core/common/error.h"
@@ -69,11 +70,37 @@ TEST(SceneSensor, RealLosesDepthOnDarkSurfacesGrazingAnglesAndSteps) {
   stats(applyRealSensor(flatWall(0.8f, cv::Scalar(8, 8, 8)), k, 4).depthMm, &mean, &sd, &valid);
   EXPECT_LT(valid, 0.05);
 
-  // A floor seen at a grazing angle: z grows along the rows so steeply that the incidence is ~85 deg.
-  SceneFrameImages floor = flatWall(1.0f);
-  for (int v = 0; v < 480; ++v) floor.depthM.row(v).setTo(0.5f + 0.02f * v);
-  stats(applyRealSensor(floor, k, 4).depthMm, &mean, &sd, &valid);
-  EXPECT_LT(valid, 0.2);
+  // A plane z = z0 + tan(80 deg) y: the incidence angle grows from ~58 degrees at the top rows
+  // to 90 at its horizon. Readings survive where it is small and vanish where it is grazing.
+  const double z0 = 1.0, slope = std::tan(80.0 * M_PI / 180.0);
+  SceneFrameImages plane = flatWall(0.0f);
+  const Eigen::Vector3d n = Eigen::Vector3d(0, -slope, 1).normalized();
+  std::vector<double> rowAngle(480, 90.0);
+  for (int v = 0; v < 480; ++v) {
+    const double denominator = 1.0 - slope * (v - k.cy) / k.fy;
+    if (denominator <= 0.05) continue;
+    for (int u = 0; u < 640; ++u) {
+      const double z = z0 / (1.0 - slope * (v - k.cy) / k.fy);
+      plane.depthM.at<float>(v, u) = static_cast<float>(z);
+    }
+    const Eigen::Vector3d ray = k.backProject(k.cx, v, 1.0).normalized();
+    rowAngle[v] = std::acos(std::fabs(n.dot(ray))) * 180.0 / M_PI;
+  }
+  const SensorImages ps = applyRealSensor(plane, k, 4);
+  int lowTotal = 0, lowValid = 0, highTotal = 0, highValid = 0;
+  for (int v = 0; v < 480; ++v) {
+    const float z = plane.depthM.at<float>(v, 320);
+    if (z <= 0.3f || z >= 3.5f) continue;
+    for (int u = 220; u < 420; ++u) {
+      const bool valid = ps.depthMm.at<std::uint16_t>(v, u) != 0;
+      if (rowAngle[v] < 65) lowTotal++, lowValid += valid;
+      if (rowAngle[v] > 85) highTotal++, highValid += valid;
+    }
+  }
+  ASSERT_GT(lowTotal, 1000);
+  ASSERT_GT(highTotal, 1000);
+  EXPECT_GT(double(lowValid) / lowTotal, 0.9);
+  EXPECT_LT(double(highValid) / highTotal, 0.05);
 
   // A near box in front of a far wall: the strip right of its edge is in the projector's shadow.
   SceneFrameImages step = flatWall(1.2f);

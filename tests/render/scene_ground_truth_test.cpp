@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <iostream>
 #include <map>
 
 #include "core/geometry/similarity_ransac.h"
@@ -53,6 +54,7 @@ const std::vector<std::string>& cleanFrames() {
 TEST(SceneGroundTruth, UmeyamaOnNocsMapAndDepthRecoversThePose) {
   DTF_REQUIRE_GL();
   int checked = 0;
+  double worstDeg = 0, worstMm = 0;
   for (const auto& prefix : cleanFrames()) {
     const RgbdFrame f = readNocsFrame(prefix);
     for (const GtObject& g : *f.gt) {
@@ -65,10 +67,14 @@ TEST(SceneGroundTruth, UmeyamaOnNocsMapAndDepthRecoversThePose) {
       EXPECT_LT(angleDeg, 0.5) << prefix << " " << g.model;
       EXPECT_LT(tErrMm, 1.0) << prefix << " " << g.model;
       EXPECT_NEAR(fit.scale, g.pose.scale(), 0.002 * g.pose.scale()) << prefix << " " << g.model;
+      worstDeg = std::max(worstDeg, angleDeg);
+      worstMm = std::max(worstMm, tErrMm);
       ++checked;
     }
   }
   EXPECT_GE(checked, 6);
+  std::cout << checked << " objects, worst rotation error " << worstDeg << " deg, worst translation error " << worstMm
+            << " mm\n";
 }
 
 TEST(SceneGroundTruth, BackProjectedDepthLiesOnTheInstanceSurface) {
@@ -92,6 +98,8 @@ TEST(SceneGroundTruth, BackProjectedDepthLiesOnTheInstanceSurface) {
   // Depth is rounded to millimetres along the ray (<= 0.5 mm), the rendered mesh is a marching-
   // cubes surface of the SDF (cells of 1.7% of the diagonal), and silhouette pixels of a thin
   // part see a steep surface, so a small tail is allowed.
+  std::cout << errorsMm.size() << " points, |sdf| median " << errorsMm[errorsMm.size() / 2] << " mm, 99th percentile "
+            << errorsMm[errorsMm.size() * 99 / 100] << " mm\n";
   EXPECT_LT(errorsMm[errorsMm.size() / 2], 0.5);
   EXPECT_LT(errorsMm[errorsMm.size() * 99 / 100], 2.0);
 }
