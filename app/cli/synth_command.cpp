@@ -23,12 +23,11 @@ namespace dtf::cli {
 namespace {
 
 struct SynthArgs {
-  std::string out, split = "train", style = "clean";
+  std::string out, split = "train", style = "clean", scenesDir;
   int scenes = 10, views = 1, perCategory = 10, threads = 0;
-  // Instance files: the shape library's defaults. Scene meshes: marching cubes at 64 cells (about
-  // 10k triangles an object, cells of 1.7% of the diagonal, well under a millimetre of surface
-  // error), which renders several times faster on a CPU rasteriser.
-  int meshResolution = ShapeMeshOptions{}.resolution, sceneMeshResolution = 64;
+  // Instance files and scene meshes: the shape library's default marching-cubes resolution (128
+  // cells). 64 renders faster but loses walls thinner than a cell (thin bowls get slits).
+  int meshResolution = ShapeMeshOptions{}.resolution, sceneMeshResolution = ShapeMeshOptions{}.resolution;
   int sdfVolumeSamples = SdfSampleOptions{}.volumeSamples, sdfSurfaceSamples = SdfSampleOptions{}.surfaceSamples;
   std::uint64_t seed = 1;
 };
@@ -59,7 +58,7 @@ void runSynth(const SynthArgs& a) {
 
   auto context = render::createOffscreenContext();
   render::SceneSynthOptions o;
-  o.sceneDir = std::filesystem::path(a.out) / "scenes" / a.split;
+  o.sceneDir = a.scenesDir.empty() ? std::filesystem::path(a.out) / "scenes" / a.split : std::filesystem::path(a.scenesDir);
   o.split = a.split;
   o.scenes = a.scenes;
   o.views = a.views;
@@ -124,6 +123,7 @@ void registerSynth(CLI::App& app) {
   synth->add_option("--style", a->style, "sensor style: clean (CAMERA25-like) or real (REAL275-like)");
   synth->add_option("--per-category", a->perCategory, "instances per category");
   synth->add_option("--threads", a->threads, "worker threads for noise and PNG encoding (0: cores - 1)");
+  synth->add_option("--scenes-dir", a->scenesDir, "where the frames go (default OUT/scenes/SPLIT)");
   synth->add_option("--mesh-resolution", a->meshResolution, "marching-cubes cells of the instance meshes written");
   synth->add_option("--scene-mesh-resolution", a->sceneMeshResolution, "marching-cubes cells of the meshes rendered");
   synth->add_option("--sdf-volume-samples", a->sdfVolumeSamples, "SDF samples per instance (near-surface + uniform)");

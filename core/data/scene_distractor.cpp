@@ -175,7 +175,10 @@ void normalizeToUnitDiagonal(TriangleMesh& mesh) {
 
 DistractorShape sampleDistractor(Rng& rng, int index) {
   DistractorShape d;
-  d.kind = static_cast<DistractorKind>(static_cast<int>(rng.below(5)));
+  // No plain cylinders: one with a can's proportions would be a can labelled as clutter.
+  constexpr DistractorKind kKinds[] = {DistractorKind::Box, DistractorKind::Sphere, DistractorKind::Torus,
+                                       DistractorKind::Cone};
+  d.kind = kKinds[rng.below(4)];
   switch (d.kind) {
     case DistractorKind::Box:
       d.mesh = makeBoxMesh(Eigen::Vector3f(rng.uniform(0.2, 1.0), rng.uniform(0.1, 1.0), rng.uniform(0.2, 1.0)));

@@ -18,7 +18,8 @@ struct DistractorShape {
   double scaleM = 0.1; // metric length of the box diagonal
 };
 
-// A random distractor; `index` only names it.
+// A random distractor (box, sphere, torus or cone; never a cylinder, which could pass for a
+// can); `index` only names it.
 DistractorShape sampleDistractor(Rng& rng, int index);
 
 // The solid with its own proportions (before normalisation): box half extents, or radius and

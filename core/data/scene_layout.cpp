@@ -114,14 +114,14 @@ SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOpti
   if (rng.uniform() < 0.6) {
     const float h = static_cast<float>(rng.uniform(0.05, 0.11)), v = static_cast<float>(rng.uniform(0.35, 0.8));
     t.colorA = hsvToRgb(h, static_cast<float>(rng.uniform(0.35, 0.65)), v);
-    t.colorB = hsvToRgb(h, static_cast<float>(rng.uniform(0.45, 0.75)), 0.75f * v);
+    t.colorB = hsvToRgb(h, static_cast<float>(rng.uniform(0.45, 0.75)), 0.82f * v);
   } else {
     const float h = static_cast<float>(rng.uniform()), s = static_cast<float>(rng.uniform(0.0, 0.4)),
                 v = static_cast<float>(rng.uniform(0.3, 0.9));
     t.colorA = hsvToRgb(h, s, v);
     t.colorB = hsvToRgb(h, s, 0.9f * v);
   }
-  t.grainFrequency = static_cast<float>(rng.uniform(20.0, 45.0));
+  t.grainFrequency = static_cast<float>(rng.uniform(7.0, 16.0));
   t.grainAngle = static_cast<float>(rng.uniform(0.0, M_PI));
   t.floorColor = hsvToRgb(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform(0.0, 0.3)),
                           static_cast<float>(rng.uniform(0.2, 0.5)));

@@ -52,7 +52,7 @@ struct SceneObject {
 
 struct TableAppearance {
   Eigen::Vector3f colorA{0.55f, 0.4f, 0.25f}, colorB{0.4f, 0.28f, 0.16f};  // grain colours
-  float grainFrequency = 30.0f;  // grain lines per metre across the boards
+  float grainFrequency = 10.0f;  // grain lines per metre across the boards
   float grainAngle = 0.0f;       // direction of the grain on the table (radians)
   Eigen::Vector3f floorColor{0.3f, 0.3f, 0.32f};
   std::uint64_t seed = 0;

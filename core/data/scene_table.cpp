@@ -71,8 +71,8 @@ std::vector<Eigen::Vector3f> tableAlbedo(const TriangleMesh& table, const SceneL
     const float s = p.x() * ca + p.z() * sa, t = -p.x() * sa + p.z() * ca;
     // Grain: fine lines across the boards (t), gently bent by noise along them (s), with fibres.
     const float warp = 1.6f * valueNoise3(Eigen::Vector3f(1.5f * s, 4.0f * t, 0.0f), a.seed);
-    const float grain = 0.5f + 0.5f * std::sin(2.0f * float(M_PI) * a.grainFrequency * t + 6.0f * warp);
-    const float fibre = 0.92f + 0.16f * valueNoise3(Eigen::Vector3f(3.0f * s, 120.0f * t, 1.0f), a.seed ^ 0x9e37ull);
+    const float grain = 0.5f + 0.5f * std::sin(2.0f * float(M_PI) * a.grainFrequency * t + 2.5f * warp);
+    const float fibre = 0.92f + 0.16f * valueNoise3(Eigen::Vector3f(2.0f * s, 30.0f * t, 1.0f), a.seed ^ 0x9e37ull);
     const float w = grain * grain * grain;
     Eigen::Vector3f c = ((1.0f - w) * a.colorA + w * a.colorB) * fibre;
     if (p.y() > -1e-6f) {

@@ -21,8 +21,8 @@ bool isStep(float za, float zb) {
 }
 
 // Incidence angle (between the surface normal and the viewing ray) from the depth image by
-// central differences of back-projected neighbours, one-sided across a discontinuity. 0 where
-// no neighbour on a side is usable.
+// central differences of back-projected neighbours, one-sided across a discontinuity; nearly 90
+// degrees where no neighbour on a side is usable.
 cv::Mat incidenceAngles(const cv::Mat& z, const CameraIntrinsics& k) {
   cv::Mat theta(z.size(), CV_32F, cv::Scalar(0));
   const int h = z.rows, w = z.cols;
@@ -32,24 +32,32 @@ cv::Mat incidenceAngles(const cv::Mat& z, const CameraIntrinsics& k) {
       for (int u = 0; u < w; ++u) {
         const float zc = z.at<float>(v, u);
         if (zc <= 0) continue;
-        // Two-pixel differences: the rendered surfaces are flat facets of a few pixels, and a
-        // one-pixel difference of depth rounded in float already tilts the normal visibly.
+        // Two-pixel differences (the rendered surfaces are facets a few pixels wide, and a
+        // one-pixel difference tilts the normal visibly), one pixel where a step is within two.
         auto side = [&](int du, int dv, Eigen::Vector3d& d) {
           const Eigen::Vector3d c = point(u, v);
-          const int u1 = u + 2 * du, v1 = v + 2 * dv, u0 = u - 2 * du, v0 = v - 2 * dv;
-          auto usable = [&](int uu, int vv) {
-            return uu >= 0 && uu < w && vv >= 0 && vv < h && !isStep(zc, z.at<float>(vv, uu)) &&
-                   !isStep(zc, z.at<float>(v + (vv - v) / 2, u + (uu - u) / 2));
-          };
-          const bool okF = usable(u1, v1), okB = usable(u0, v0);
-          if (okF && okB) d = point(u1, v1) - point(u0, v0);
-          else if (okF) d = point(u1, v1) - c;
-          else if (okB) d = c - point(u0, v0);
-          else return false;
-          return true;
+          for (int stride = 2; stride >= 1; --stride) {
+            auto usable = [&](int uu, int vv) {
+              return uu >= 0 && uu < w && vv >= 0 && vv < h && !isStep(zc, z.at<float>(vv, uu)) &&
+                     !isStep(zc, z.at<float>(v + (vv - v) / 2, u + (uu - u) / 2));
+            };
+            const int u1 = u + stride * du, v1 = v + stride * dv, u0 = u - stride * du, v0 = v - stride * dv;
+            const bool okF = usable(u1, v1), okB = usable(u0, v0);
+            if (okF && okB) d = point(u1, v1) - point(u0, v0);
+            else if (okF) d = point(u1, v1) - c;
+            else if (okB) d = c - point(u0, v0);
+            else continue;
+            return true;
+          }
+          return false;
         };
         Eigen::Vector3d du, dv;
-        if (!side(1, 0, du) || !side(0, 1, dv)) continue;
+        // No usable neighbour on either side: a surface so steep that depth jumps between
+        // neighbours (or a one-pixel sliver), which the sensor sees at a grazing angle.
+        if (!side(1, 0, du) || !side(0, 1, dv)) {
+          theta.at<float>(v, u) = static_cast<float>(kHalfPi - 0.01);
+          continue;
+        }
         const Eigen::Vector3d n = du.cross(dv), ray = point(u, v);
         const double c = std::fabs(n.dot(ray)) / std::max(1e-12, n.norm() * ray.norm());
         theta.at<float>(v, u) = static_cast<float>(std::acos(std::min(1.0, c)));

@@ -1,7 +1,6 @@
 #include "core/geometry/object_pose.h"
 
 #include <Eigen/LU>
-#include <Eigen/LU>
 #include <cmath>
 
 namespace dtf {

@@ -1,6 +1,8 @@
 // The shipped models on the shipped demo frame: runs once assets/{detector,pose,field,demo} exist
 // (skipped before the weights are trained).
 #include <gtest/gtest.h>
+
+#include <Eigen/LU>
 #include <torch/torch.h>
 
 #include <filesystem>

@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+
+#include <Eigen/LU>
 #include <torch/torch.h>
 
 #include <filesystem>

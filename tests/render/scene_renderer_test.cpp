@@ -96,5 +96,27 @@ TEST(SceneRenderer, MugHandleVisibilityFollowsTheView) {
   }
 }
 
+TEST(SceneRenderer, SolidsWithoutThroughHolesShowNoSlits) {
+  DTF_REQUIRE_GL();
+  // Bowls, cans and bottles have no hole through them, so no table pixel may lie between two of
+  // their pixels on a row (meshes too coarse for a thin wall leave such slits).
+  SceneRenderer renderer(catalog(), CameraIntrinsics::camera25());
+  for (Category c : {Category::Bowl, Category::Can, Category::Bottle}) {
+    renderer.setLayout(singleObject(c, 0.3));
+    for (const Eigen::Vector3d& eye : {Eigen::Vector3d(0.05, 0.45, 0.1), Eigen::Vector3d(0.0, 0.25, 0.35)}) {
+      const SceneFrameImages images = renderer.render(lookAtView(eye, {0, 0.03, 0}, CameraIntrinsics::camera25()));
+      int slits = 0;
+      for (int v = 0; v < images.instanceId.rows; ++v) {
+        const std::uint8_t* row = images.instanceId.ptr<std::uint8_t>(v);
+        int first = -1, last = -1;
+        for (int u = 0; u < images.instanceId.cols; ++u)
+          if (row[u] == 1) last = u, first = first < 0 ? u : first;
+        for (int u = first + 1; first >= 0 && u < last; ++u) slits += row[u] != 1;
+      }
+      EXPECT_EQ(slits, 0) << categoryName(c);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dtf::render

@@ -1,5 +1,5 @@
-// A small instance set for the scene tests: one instance of each category at a coarse mesh
-// resolution (fast to make), generated once per test process.
+// A small instance set for the scene tests: one instance of each category at the resolution
+// dtf synth renders (128 cells), generated once per test process.
 #pragma once
 #include <vector>
 
@@ -11,7 +11,7 @@ inline const std::vector<ShapeInstance>& sceneTestInstances() {
   static const std::vector<ShapeInstance> instances = [] {
     std::vector<ShapeInstance> v;
     ShapeMeshOptions options;
-    options.resolution = 64;
+    options.resolution = 128;  // as dtf synth renders: 64 cells lose thin bowl walls
     for (Category c : kCategories) {
       v.push_back(generateShape(c, 1000 + categoryId(c), options));
       v.back().name = categoryName(c) + "_9000";
