@@ -93,13 +93,7 @@ void runTrainDetector(const TrainDetectorArgs& a) {
 }
 
 void registerTrainDetector(CLI::App& app) {
-  CLI::App* train = nullptr;
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_name() == "train") train = sub;
-  if (!train) {
-    train = app.add_subcommand("train", "train a network");
-    train->require_subcommand(1);
-  }
+  CLI::App* train = subcommandGroup(app, "train", "train a network");
   auto args = std::make_shared<TrainDetectorArgs>();
   CLI::App* cmd = train->add_subcommand("detector", "train the RGB-D detector (heatmap, codes, masks)");
   cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>)")->required();

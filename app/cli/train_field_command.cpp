@@ -78,14 +78,7 @@ void runTrainField(const TrainFieldArgs& a) {
 }
 
 void registerTrainField(CLI::App& app) {
-  // `train` may be shared by other trainers (train detector ...): reuse it when it exists.
-  CLI::App* train = nullptr;
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_name() == "train") train = sub;
-  if (!train) {
-    train = app.add_subcommand("train", "train a network");
-    train->require_subcommand(1);
-  }
+  CLI::App* train = subcommandGroup(app, "train", "train a network");
   auto args = std::make_shared<TrainFieldArgs>();
   CLI::App* cmd = train->add_subcommand("field", "train the deformable template field (two stages)");
   cmd->add_option("--data", args->data, "data set folder (DIR/instances/<split>/*.sdf)")->required();

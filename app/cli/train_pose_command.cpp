@@ -105,13 +105,7 @@ void runTrainPose(const TrainPoseArgs& a) {
 }
 
 void registerTrainPose(CLI::App& app) {
-  CLI::App* train = nullptr;
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_name() == "train") train = sub;
-  if (!train) {
-    train = app.add_subcommand("train", "train a network");
-    train->require_subcommand(1);
-  }
+  CLI::App* train = subcommandGroup(app, "train", "train a network");
   auto args = std::make_shared<TrainPoseArgs>();
   CLI::App* cmd = train->add_subcommand("pose", "train the pose regression (PointNet++ with the field's codes)");
   cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>, DIR/instances/<split>)")->required();
