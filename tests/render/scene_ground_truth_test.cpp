@@ -3,6 +3,7 @@
 // depth of an instance lies on that instance's surface (its analytic SDF), and mugs' handle
 // visibility matches the handle pixels of the NOCS map.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -40,7 +41,9 @@ Correspondences correspondences(const RgbdFrame& f, int id) {
 const std::vector<std::string>& cleanFrames() {
   static const std::vector<std::string> frames = [] {
     SceneSynthOptions o;
-    o.sceneDir = fs::path(DTF_BINARY_DIR) / "test-output" / "scene-gt-clean";
+    // ctest runs each test in its own process, side by side: one folder per process, so one
+    // test's clean-up never deletes the frames another is reading.
+    o.sceneDir = fs::path(DTF_BINARY_DIR) / "test-output" / ("scene-gt-clean-" + std::to_string(::getpid()));
     fs::remove_all(o.sceneDir);
     o.scenes = 3;
     o.views = 2;
