@@ -5,6 +5,9 @@
 //   export      the weights in the plain .dtfw format (core/nets/field_weights_format.md)
 //   bench-mesh  mesh extraction time at 64^3 and 128^3, dense vs sparse, in one run
 //   pictures    templates, reconstructions beside the truth, an interpolation strip (PNG)
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -15,6 +18,8 @@
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/field/field_mesh.h"
+#include "core/field/field_weights.h"
 #include "core/io/gltf_export.h"
 #include "core/io/gltf_scene.h"
 #include "core/io/mesh_file.h"
@@ -150,34 +155,56 @@ void runExport(const FieldArgs& a) {
   std::cout << "wrote " << a.out << " (" << std::filesystem::file_size(a.out) << " bytes)\n";
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Both evaluators on the same shape in one run: libtorch (the training code's forward pass) and
+// the plain Eigen evaluator of core/field (what the viewer re-meshes with), dense and sparse.
 void runBenchMesh(const FieldArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::FieldModel model = nets::loadFieldModel(a.model, device);
   Category c = a.category.empty() ? Category::Mug : parseCategory(a.category);
-  nets::FieldCode code = nets::instanceFieldCode(model, 0);
+  int instance = 0;
   for (size_t i = 0; i < model.names.size(); ++i)
     if (model.categories[i] == c) {
-      code = nets::instanceFieldCode(model, static_cast<int>(i));
+      instance = static_cast<int>(i);
       break;
     }
-  std::cout << "mesh extraction of " << categoryName(code.category) << " (full field T(p + o, g) + ds), "
-            << torch::get_num_threads() << " thread(s), best of " << a.repeats << "\n";
-  std::cout << "res   mode    ms      evaluations  triangles\n";
-  for (int res : {64, 128})
-    for (bool sparse : {false, true}) {
-      double best = 1e300;
-      MarchingCubesStats stats;
-      size_t tris = 0;
-      for (int r = 0; r < std::max(1, a.repeats); ++r) {
-        stats = {};
-        auto t0 = std::chrono::steady_clock::now();
-        TriangleMesh m = nets::extractFieldMesh(model, code, {res, sparse}, device, &stats);
-        best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        tris = m.triangles.size();
+  const nets::FieldCode code = nets::instanceFieldCode(model, instance);
+  // The plain weights: the model's own .dtfw when present, else exported to a temporary file.
+  std::filesystem::path dtfw = std::filesystem::path(a.model) / "field.dtfw";
+  if (!std::filesystem::exists(dtfw)) {
+    dtfw = std::filesystem::temp_directory_path() / ("dtf-bench-" + std::to_string(::getpid()) + ".dtfw");
+    nets::exportFieldWeights(model, dtfw);
+  }
+  const field::FieldWeights weights = field::readFieldWeights(dtfw);
+  const int plainIndex = weights.instanceIndex(model.names[static_cast<size_t>(instance)]);
+  if (plainIndex < 0) throw InputError(dtfw.string(), "has no instance " + model.names[static_cast<size_t>(instance)] + " (exported from another model?)");
+  const field::FieldEvaluator plain(weights, field::instanceShape(weights, plainIndex));
+  const int threads = a.threads > 0 ? a.threads : 1;
+  std::cout << "mesh extraction of " << model.names[static_cast<size_t>(instance)] << " (full field T(p + o, g) + ds), "
+            << threads << " thread(s), median of " << std::max(1, a.repeats) << "\n";
+  std::cout << "evaluator  res   mode    ms       evaluations  triangles\n";
+  for (int res : {32, 64, 128})
+    for (bool sparse : {false, true})
+      for (bool torchPath : {true, false}) {
+        std::vector<double> ms;
+        MarchingCubesStats stats;
+        size_t tris = 0;
+        for (int r = 0; r < std::max(1, a.repeats); ++r) {
+          stats = {};
+          auto t0 = std::chrono::steady_clock::now();
+          TriangleMesh m = torchPath ? nets::extractFieldMesh(model, code, {res, sparse, 1.5f}, device, &stats)
+                                     : field::extractShapeMesh(plain, {res, sparse, 1.5f, threads, false}, &stats);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+          tris = m.triangles.size();
+        }
+        std::cout << (torchPath ? "libtorch " : "eigen    ") << "  " << std::setw(4) << res << "  " << (sparse ? "sparse" : "dense ")
+                  << "  " << std::setw(8) << std::fixed << std::setprecision(1) << median(ms) << "  " << std::setw(11)
+                  << stats.fieldEvaluations << "  " << tris << "\n";
       }
-      std::cout << std::setw(4) << res << "  " << (sparse ? "sparse" : "dense ") << "  " << std::setw(7) << std::fixed
-                << std::setprecision(1) << best << "  " << std::setw(11) << stats.fieldEvaluations << "  " << tris << "\n";
-    }
 }
 
 cv::Mat labelled(cv::Mat img, const std::string& text) {
