@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "app/viewer/shape_actions.h"
 #include "core/common/error.h"
 
 namespace dtf::viewer {
@@ -20,6 +21,7 @@ bool show(ViewerState& state, const FrameList& list, int index) {
     state.scene = std::move(scene);
     ++state.sceneVersion;
     state.selected = -1;
+    clearPredictions(state);
     if (first) state.camera = cameraForScene(*state.scene);
     state.status = std::to_string(state.scene->groundTruth.size()) + " ground-truth object(s), " +
                    std::to_string(state.scene->cloud.points.size()) + " points";

@@ -29,6 +29,9 @@ fs::path framesFolder(const fs::path& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(scenes, ec))
     if (entry.is_directory() && hasFrames(entry.path())) splits.push_back(entry.path());
+  // A folder of frame folders (the bundled demo: clean/, real/): the first by name.
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_directory() && hasFrames(entry.path())) splits.push_back(entry.path());
   std::sort(splits.begin(), splits.end());
   return splits.empty() ? fs::path() : splits.front();
 }

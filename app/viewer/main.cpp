@@ -1,4 +1,4 @@
-// `dtf-viewer`: the interactive viewer (issue 8 grows it). With --headless (or without a display)
+// `dtf-viewer`: the interactive viewer. With --headless (or without a display)
 // it renders offscreen and can write a screenshot.
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -19,9 +19,18 @@ int main(int argc, char** argv) {
                  "A NOCS-layout frame prefix (DIR/scenes/test/0000), a folder of frames or a data set root; "
                  "default: the bundled demo");
   app.add_flag("--no-demo", options.noDemo, "Start empty instead of opening the bundled demo");
-  app.add_option("--select", options.select, "Select ground-truth object K after opening");
-  app.add_option("--panel", options.panels, "Show only these panels: scene, frame, image, objects, help")
-      ->check(CLI::IsMember({"scene", "frame", "image", "objects", "help"}));
+  app.add_option("--select", options.select, "Select object K after opening (a detection with --detect, else ground truth)");
+  app.add_option("--panel", options.panels,
+                 "Show only these panels: scene, frame, image, objects, help, editor, interp, export")
+      ->check(CLI::IsMember({"scene", "frame", "image", "objects", "help", "editor", "interp", "export"}));
+  app.add_flag("--detect", options.detect, "Run Detect (the full pipeline) on the opened frame first");
+  app.add_option("--refine", options.refine, "Refinement iterations for Detect")->check(CLI::Range(0, 10));
+  app.add_option("--interp", options.interp,
+                 "A,B[,T]: interpolate between two codes (a category, a training instance such as mug_0003, "
+                 "or object:K after --detect) at T (default 0.5)");
+  app.add_option("--edit", options.edit, "Open the code editor on object:K (after --detect) or a category's template");
+  app.add_option("--view", options.view, "3D view: scene or shape")->check(CLI::IsMember({"scene", "shape"}));
+  app.add_flag("--bench", options.bench, "Print the viewer's timings (frame, slider re-mesh, Detect) and quit");
   app.add_option("--image", options.imageMode, "Image panel mode")->check(CLI::IsMember({"color", "depth"}));
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/scene_view.h"
+#include "app/viewer/shape_actions.h"
 #include "app/viewer/shortcuts.h"
 
 namespace dtf::viewer {
@@ -119,6 +120,77 @@ void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
   ImGui::End();
 }
 
+namespace {
+
+void groundTruthTable(ViewerState& state) {
+  if (!ImGui::BeginTable("gt", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
+  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
+  ImGui::TableSetupColumn("category");
+  ImGui::TableSetupColumn("size (cm)");
+  ImGui::TableSetupColumn("model");
+  ImGui::TableHeadersRow();
+  const auto& objects = state.scene->groundTruth;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    const SceneObject& o = objects[k];
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    char label[40];
+    std::snprintf(label, sizeof(label), "%zu##gt", k);
+    if (ImGui::Selectable(label, state.selected == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
+      selectObject(state, state.selected == static_cast<int>(k) ? -1 : static_cast<int>(k));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(categoryName(o.category).c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%.1f x %.1f x %.1f", 100 * o.pose.size.x(), 100 * o.pose.size.y(), 100 * o.pose.size.z());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(o.model.empty() ? "-" : o.model.c_str());
+  }
+  ImGui::EndTable();
+}
+
+void predictionTable(ViewerState& state) {
+  if (!ImGui::BeginTable("pred", 7, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
+  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
+  ImGui::TableSetupColumn("category");
+  ImGui::TableSetupColumn("score");
+  ImGui::TableSetupColumn("size (cm)");
+  ImGui::TableSetupColumn("IoU");
+  ImGui::TableSetupColumn("rot");
+  ImGui::TableSetupColumn("trans");
+  ImGui::TableHeadersRow();
+  for (size_t k = 0; k < state.predictions.size(); ++k) {
+    const PredictedObject& p = state.predictions[k];
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    char label[40];
+    std::snprintf(label, sizeof(label), "%zu##pred", k);
+    if (ImGui::Selectable(label, state.selectedPrediction == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
+      selectPrediction(state, state.selectedPrediction == static_cast<int>(k) ? -1 : static_cast<int>(k));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(categoryName(p.category).c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2f", p.score);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.0f x %.0f x %.0f", 100 * p.pose.size.x(), 100 * p.pose.size.y(), 100 * p.pose.size.z());
+    if (p.groundTruth >= 0) {
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", p.iou);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.0f deg", p.rotationErrorDeg);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f cm", p.translationErrorCm);
+    } else {
+      for (int c = 0; c < 3; ++c) {
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("-");
+      }
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
 void ObjectsPanel::draw(ViewerState& state, bool* open) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x - rightColumn() - 10, 440), ImGuiCond_FirstUseEver);
@@ -127,37 +199,38 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
     ImGui::End();
     return;
   }
-  if (!state.scene || state.scene->groundTruth.empty()) {
-    ImGui::TextUnformatted(state.scene ? "This frame has no ground truth (gt.json)." : "No frame.");
+  if (!state.scene) {
+    ImGui::TextUnformatted("No frame.");
     ImGui::End();
     return;
   }
-  ImGui::TextUnformatted("Ground truth (green boxes); click a row to select.");
-  if (ImGui::BeginTable("gt", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
-    ImGui::TableSetupColumn("category");
-    ImGui::TableSetupColumn("size (cm)");
-    ImGui::TableSetupColumn("model");
-    ImGui::TableHeadersRow();
-    const auto& objects = state.scene->groundTruth;
-    for (size_t k = 0; k < objects.size(); ++k) {
-      const SceneObject& o = objects[k];
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      char label[24];
-      std::snprintf(label, sizeof(label), "%zu", k);
-      if (ImGui::Selectable(label, state.selected == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
-        selectObject(state, state.selected == static_cast<int>(k) ? -1 : static_cast<int>(k));
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(categoryName(o.category).c_str());
-      ImGui::TableNextColumn();
-      ImGui::Text("%.1f x %.1f x %.1f", 100 * o.pose.size.x(), 100 * o.pose.size.y(), 100 * o.pose.size.z());
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(o.model.empty() ? "-" : o.model.c_str());
-    }
-    ImGui::EndTable();
+  // Detect.
+  ImGui::BeginDisabled(busy || !state.scene);
+  if (ImGui::Button(busy ? "Detecting..." : "Detect (D)")) state.detectRequested = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  ImGui::SliderInt("refine", &state.refineIterations, 0, 3);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.selectedPrediction < 0);
+  if (ImGui::Button("Edit (E)")) editPrediction(state, state.selectedPrediction), state.viewMode = ViewMode::Shape;
+  ImGui::EndDisabled();
+  if (busy)
+    ImGui::TextDisabled("%s ...", progress.c_str());
+  else if (!state.detectStatus.empty())
+    ImGui::TextWrapped("%s", state.detectStatus.c_str());
+  if (!state.predictions.empty()) {
+    ImGui::Checkbox("detections (red)", &state.showPredictions);
+    ImGui::SameLine();
+    ImGui::Checkbox("ground truth (green)", &state.showGroundTruth);
+    predictionTable(state);
   }
-  ImGui::TextDisabled("Detect (pipeline) is not in the viewer yet.");
+  if (state.scene->groundTruth.empty()) {
+    ImGui::TextDisabled("This frame has no ground truth (gt.json).");
+  } else if (state.predictions.empty() || ImGui::CollapsingHeader("Ground truth")) {
+    ImGui::TextUnformatted("Ground truth (green boxes); click a row to select.");
+    groundTruthTable(state);
+  }
   ImGui::End();
 }
 

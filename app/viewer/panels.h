@@ -26,9 +26,12 @@ struct ImagePanel {
   void draw(ViewerState& state, SceneView& scene, bool* open);
 };
 
-// The frame's objects: category, size, model; a click selects.
+// The frame's objects: Detect (with refinement iterations), the detections with their errors
+// against the ground truth, the ground truth itself; a click selects, Edit opens the code editor.
 struct ObjectsPanel {
   void draw(ViewerState& state, bool* open);
+  bool busy = false;     // a detection is running (set by the app each frame)
+  std::string progress;  // what it is doing
 };
 
 // Mouse and keyboard controls.

@@ -51,18 +51,85 @@ Eigen::Vector3f toRgb(const cv::Scalar& bgr) {
   return Eigen::Vector3f(bgr[2] / 255.f, bgr[1] / 255.f, bgr[0] / 255.f);
 }
 
-const Eigen::Vector3f kGroundTruthGreen(0.2f, 0.9f, 0.3f), kSelectedYellow(1.f, 0.85f, 0.1f);
+const Eigen::Vector3f kGroundTruthGreen(0.2f, 0.9f, 0.3f), kSelectedYellow(1.f, 0.85f, 0.1f),
+    kPredictedRed(0.95f, 0.2f, 0.2f);
+
+Eigen::Matrix4f boxFrame(const ObjectPose& pose) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.topLeftCorner<3, 3>() = pose.R.cast<float>();
+  m.topRightCorner<3, 1>() = pose.t.cast<float>();
+  return m;
+}
+
+void appendAxes(const ObjectPose& pose, std::vector<Eigen::Vector3f>& ends, std::vector<Eigen::Vector3f>& colors) {
+  for (int a = 0; a < 3; ++a) {
+    ends.push_back(pose.t.cast<float>());
+    ends.push_back((pose.t + pose.R.col(a) * (0.5 * pose.size[a] + 0.02)).cast<float>());
+    colors.insert(colors.end(), {kAxisColors[a], kAxisColors[a]});
+  }
+}
+
+// The canonical frame's unit-diagonal working cube [-0.55, 0.55]^3 outline for the shape view.
+render::GpuLines makeCanonicalCube() {
+  std::vector<Eigen::Vector3f> ends;
+  const float b = 0.55f;
+  for (int a = 0; a < 3; ++a)
+    for (int s1 : {-1, 1})
+      for (int s2 : {-1, 1}) {
+        Eigen::Vector3f p = Eigen::Vector3f::Zero(), q;
+        p[(a + 1) % 3] = s1 * b;
+        p[(a + 2) % 3] = s2 * b;
+        q = p;
+        p[a] = -b;
+        q[a] = b;
+        ends.insert(ends.end(), {p, q});
+      }
+  return render::GpuLines(ends);
+}
 
 }  // namespace
 
-SceneView::SceneView() : grid_(makeGrid()), axes_(makeAxes()), sensor_(sensorEnds(CameraIntrinsics::camera25())) {}
+SceneView::SceneView()
+    : grid_(makeGrid()), axes_(makeAxes()), sensor_(sensorEnds(CameraIntrinsics::camera25())), canonicalBox_(makeCanonicalCube()) {}
+
+const LiveShape* SceneView::activeShape(const ViewerState& state) {
+  if (state.shapeSource == ShapeSource::Editor && state.editor.active()) return &state.editor.shape;
+  if (state.shapeSource == ShapeSource::Interpolation && state.interpolation.ready()) return &state.interpolation.shape;
+  return nullptr;
+}
 
 void SceneView::handleInput(ViewerState& state, float focalPx) const {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureMouse) return;
-  if (io.MouseDown[0]) state.camera.rotate(io.MouseDelta.x, io.MouseDelta.y);
-  if (io.MouseDown[1] || io.MouseDown[2]) state.camera.pan(io.MouseDelta.x, io.MouseDelta.y, focalPx);
-  if (io.MouseWheel != 0.f) state.camera.zoom(io.MouseWheel);
+  render::OrbitCamera& camera = state.viewMode == ViewMode::Shape ? state.shapeCamera : state.camera;
+  if (io.MouseDown[0]) camera.rotate(io.MouseDelta.x, io.MouseDelta.y);
+  if (io.MouseDown[1] || io.MouseDown[2]) camera.pan(io.MouseDelta.x, io.MouseDelta.y, focalPx);
+  if (io.MouseWheel != 0.f) camera.zoom(io.MouseWheel);
+}
+
+void SceneView::syncPredictions(const ViewerState& state) {
+  if (predictionsVersion_ == state.predictionsVersion) return;
+  predictionsVersion_ = state.predictionsVersion;
+  predictedMeshes_.clear();
+  std::vector<Eigen::Vector3f> ends, colors;
+  for (const PredictedObject& p : state.predictions) {
+    appendAxes(p.pose, ends, colors);
+    predictedMeshes_.push_back(std::make_unique<render::GpuMesh>());
+    if (!p.mesh.empty()) predictedMeshes_.back()->update(p.mesh);
+  }
+  predictedAxes_.update(ends, colors);
+}
+
+void SceneView::syncShape(const LiveShape& shape) {
+  if (shapeSource_ == &shape && shapeVersion_ == shape.version()) return;
+  shapeSource_ = &shape;
+  shapeVersion_ = shape.version();
+  shapeMesh_.update(shape.mesh());
+  std::vector<Eigen::Vector3f> colors;
+  for (size_t i = 0; i < shape.offsetEnds().size(); i += 2)
+    colors.insert(colors.end(), {Eigen::Vector3f(1.f, 1.f, 1.f), Eigen::Vector3f(1.f, 0.6f, 0.1f)});
+  shapeOffsets_.update(shape.offsetEnds(), colors);
+  shapeSlice_.update(shape.slice());
 }
 
 void SceneView::syncScene(const ViewerState& state) {
@@ -87,50 +154,97 @@ void SceneView::syncScene(const ViewerState& state) {
 
 void SceneView::draw(render::OffscreenRenderer& renderer, const ViewerState& state) {
   syncScene(state);
+  syncPredictions(state);
   renderer.setCamera(render::intrinsicsForFov(renderer.width(), renderer.height(), kVerticalFovDegrees), 0.01f, 50.f);
   renderer.setBackground({0.13f, 0.14f, 0.16f});
   renderer.clear();
-  const Eigen::Matrix4f worldToCamera = state.camera.worldToCamera();
+  if (state.viewMode == ViewMode::Shape) {
+    // The canonical frame is +y up, the view's world is the OpenCV frame (+y down): turn it over.
+    Eigen::Matrix4f canonicalToWorld = Eigen::Matrix4f::Identity();
+    canonicalToWorld(1, 1) = canonicalToWorld(2, 2) = -1.f;
+    drawShape(renderer, state, state.shapeCamera.worldToCamera() * canonicalToWorld);
+  } else {
+    drawScene(renderer, state, state.camera.worldToCamera());
+  }
+}
+
+void SceneView::drawShape(render::OffscreenRenderer& renderer, const ViewerState& state, const Eigen::Matrix4f& worldToCamera) {
+  if (state.showAxes) renderer.drawLines(axes_, worldToCamera, 3.f);
+  renderer.drawLines(canonicalBox_, worldToCamera, 1.f, -1, Eigen::Vector3f(0.4f, 0.42f, 0.48f));
+  const LiveShape* shape = activeShape(state);
+  if (!shape) return;
+  syncShape(*shape);
+  if (shapeMesh_.triangleCount() > 0) {
+    render::MeshStyle style;
+    if (!shape->options.correspondenceColors) style.color = Eigen::Vector3f(0.85f, 0.55f, 0.25f);
+    renderer.drawMesh(shapeMesh_, worldToCamera, 0, style);
+  }
+  if (shapeOffsets_.segmentCount() > 0) renderer.drawLines(shapeOffsets_, worldToCamera, 1.5f);
+  if (shapeSlice_.size() > 0) renderer.drawPoints(shapeSlice_, worldToCamera, 4.f);
+}
+
+void SceneView::drawScene(render::OffscreenRenderer& renderer, const ViewerState& state, const Eigen::Matrix4f& worldToCamera) {
   if (state.showGrid) renderer.drawLines(grid_, worldToCamera, 1.f);
   if (state.showAxes) renderer.drawLines(axes_, worldToCamera, 3.f);
   if (state.showSensor) renderer.drawLines(sensor_, worldToCamera, 1.5f, -1, Eigen::Vector3f(0.95f, 0.8f, 0.3f));
   if (!state.scene) return;
   if (state.showPoints && cloud_.size() > 0) renderer.drawPoints(cloud_, worldToCamera, state.pointSizePx);
-  const auto& objects = state.scene->groundTruth;
-  for (size_t k = 0; k < objects.size(); ++k) {
-    const SceneObject& o = objects[k];
-    if (state.showMeshes && k < meshes_.size() && meshes_[k]->triangleCount() > 0) {
-      render::MeshStyle style;
-      style.color = toRgb(instanceColor(o.instanceId));
-      renderer.drawMesh(*meshes_[k], worldToCamera * similarityTransform(o.pose).cast<float>(), static_cast<int>(k), style);
+  const bool predictions = state.showPredictions && !state.predictions.empty();
+  if (state.showGroundTruth) {
+    const auto& objects = state.scene->groundTruth;
+    for (size_t k = 0; k < objects.size(); ++k) {
+      const SceneObject& o = objects[k];
+      // With detections on screen their meshes stand for the objects; the truth keeps its boxes.
+      if (!predictions && state.showMeshes && k < meshes_.size() && meshes_[k]->triangleCount() > 0) {
+        render::MeshStyle style;
+        style.color = toRgb(instanceColor(o.instanceId));
+        renderer.drawMesh(*meshes_[k], worldToCamera * similarityTransform(o.pose).cast<float>(), static_cast<int>(k), style);
+      }
+      if (state.showBoxes) {
+        const bool selected = static_cast<int>(k) == state.selected;
+        renderer.drawBoxLines(worldToCamera * boxFrame(o.pose), o.pose.size.cast<float>(),
+                              selected ? kSelectedYellow : kGroundTruthGreen, selected ? 4.f : 2.f, static_cast<int>(k));
+      }
     }
-    if (state.showBoxes) {
-      Eigen::Matrix4f boxToWorld = Eigen::Matrix4f::Identity();
-      boxToWorld.topLeftCorner<3, 3>() = o.pose.R.cast<float>();
-      boxToWorld.topRightCorner<3, 1>() = o.pose.t.cast<float>();
-      const bool selected = static_cast<int>(k) == state.selected;
-      renderer.drawBoxLines(worldToCamera * boxToWorld, o.pose.size.cast<float>(),
-                            selected ? kSelectedYellow : kGroundTruthGreen, selected ? 4.f : 2.f, static_cast<int>(k));
-    }
+    if (state.showBoxes && !predictions && objectAxes_.segmentCount() > 0) renderer.drawLines(objectAxes_, worldToCamera, 2.5f);
   }
-  if (state.showBoxes && objectAxes_.segmentCount() > 0) renderer.drawLines(objectAxes_, worldToCamera, 2.5f);
+  if (!predictions) return;
+  for (size_t k = 0; k < state.predictions.size(); ++k) {
+    const PredictedObject& p = state.predictions[k];
+    const bool selected = static_cast<int>(k) == state.selectedPrediction;
+    if (state.showMeshes && k < predictedMeshes_.size() && predictedMeshes_[k]->triangleCount() > 0) {
+      render::MeshStyle style;
+      style.color = selected ? Eigen::Vector3f(1.f, 0.8f, 0.35f) : Eigen::Vector3f(0.85f, 0.6f, 0.55f);
+      renderer.drawMesh(*predictedMeshes_[k], worldToCamera * similarityTransform(p.pose).cast<float>(), 1000 + static_cast<int>(k), style);
+    }
+    if (state.showBoxes)
+      renderer.drawBoxLines(worldToCamera * boxFrame(p.pose), p.pose.size.cast<float>(), selected ? kSelectedYellow : kPredictedRed,
+                            selected ? 4.f : 2.f, 1000 + static_cast<int>(k));
+  }
+  if (state.showBoxes && predictedAxes_.segmentCount() > 0) renderer.drawLines(predictedAxes_, worldToCamera, 2.5f);
 }
 
 const ImageTexture& SceneView::frameImage(const ViewerState& state) {
   if (!state.scene) return image_;
-  const long key = (((state.sceneVersion * 2 + (state.imageMode == ImageMode::Depth)) * 2 + state.imageMasks) * 2 +
-                    state.imageBoxes) * 1024 + (state.selected + 1);
+  const long key = ((((state.sceneVersion * 64 + state.predictionsVersion % 64) * 2 + (state.imageMode == ImageMode::Depth)) * 2 +
+                     state.imageMasks) * 2 + state.imageBoxes) * 4096 + (state.selected + 1) * 64 + (state.selectedPrediction + 1) % 64;
   if (key == imageKey_ && !image_.empty()) return image_;
   imageKey_ = key;
   const FrameScene& s = *state.scene;
   cv::Mat picture = state.imageMode == ImageMode::Depth
                         ? colorizeDepth(s.frame.depthMm, s.depthMinM, s.depthMaxM)
                         : (state.imageMasks ? overlayMasks(s.frame.colorBgr, s.frame.mask) : s.frame.colorBgr.clone());
-  if (state.imageBoxes)
+  if (state.imageBoxes && state.showGroundTruth)
     for (size_t k = 0; k < s.groundTruth.size(); ++k) {
       const bool selected = static_cast<int>(k) == state.selected;
       drawProjectedBox(picture, s.groundTruth[k].pose, s.frame.intrinsics,
                        selected ? cv::Scalar(25, 215, 255) : cv::Scalar(80, 230, 50), selected ? 3 : 2);
+    }
+  if (state.imageBoxes && state.showPredictions)
+    for (size_t k = 0; k < state.predictions.size(); ++k) {
+      const bool selected = static_cast<int>(k) == state.selectedPrediction;
+      drawProjectedBox(picture, state.predictions[k].pose, s.frame.intrinsics,
+                       selected ? cv::Scalar(25, 215, 255) : cv::Scalar(50, 50, 240), selected ? 3 : 2);
     }
   image_.upload(picture);
   return image_;

@@ -3,11 +3,12 @@
 #include <imgui.h>
 
 #include "app/viewer/frame_actions.h"
+#include "app/viewer/shape_actions.h"
 
 namespace dtf::viewer {
 namespace {
 // GLFW key codes (the ImGui GLFW backend indexes KeysDown by them).
-constexpr int kEscape = 256, kPageUp = 266, kPageDown = 267, kF1 = 290;
+constexpr int kEscape = 256, kTab = 258, kPageUp = 266, kPageDown = 267, kF1 = 290, kF12 = 301, kSpace = 32;
 }
 
 const std::vector<Shortcut>& shortcuts() {
@@ -17,14 +18,20 @@ const std::vector<Shortcut>& shortcuts() {
       {'P', "P", "toggle the point cloud"},    {'B', "B", "toggle the boxes"},
       {'M', "M", "toggle the meshes"},         {'V', "V", "image: colour / depth"},
       {'G', "G", "toggle the grid"},           {'A', "A", "toggle the axes"},
-      {'F', "F", "toggle the sensor frustum"}, {kF1, "F1", "toggle this help"},
+      {'F', "F", "toggle the sensor frustum"}, {'D', "D", "detect (run the pipeline)"},
+      {'E', "E", "edit the selected object's code"}, {kTab, "Tab", "scene view / shape view"},
+      {kSpace, "Space", "play / pause the interpolation"}, {kF12, "F12", "save a screenshot"},
+      {kF1, "F1", "toggle this help"},
       {kEscape, "Esc", "quit"},
   };
   return table;
 }
 
 void resetView(ViewerState& state) {
-  state.camera = state.scene ? cameraForScene(*state.scene) : ViewerState::defaultCamera();
+  if (state.viewMode == ViewMode::Shape)
+    state.shapeCamera = ViewerState::defaultShapeCamera();
+  else
+    state.camera = state.scene ? cameraForScene(*state.scene) : ViewerState::defaultCamera();
 }
 void snapToSensor(ViewerState& state) { state.camera.snapToSensor(1.f); }
 
@@ -43,6 +50,12 @@ bool handleShortcuts(ViewerState& state, bool* helpOpen) {
   if (pressed('G')) state.showGrid = !state.showGrid;
   if (pressed('A')) state.showAxes = !state.showAxes;
   if (pressed('F')) state.showSensor = !state.showSensor;
+  if (pressed('D') && state.scene) state.detectRequested = true;
+  if (pressed('E') && state.selectedPrediction >= 0 && editPrediction(state, state.selectedPrediction))
+    state.viewMode = ViewMode::Shape;
+  if (pressed(kTab)) state.viewMode = state.viewMode == ViewMode::Scene ? ViewMode::Shape : ViewMode::Scene;
+  if (pressed(kSpace)) state.interpolation.playing = !state.interpolation.playing;
+  if (pressed(kF12)) state.screenshotRequest = "dtf-screenshot.png";
   if (pressed(kF1)) *helpOpen = !*helpOpen;
   return pressed(kEscape);
 }

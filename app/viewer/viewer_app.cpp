@@ -2,20 +2,56 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/scene_view.h"
+#include "app/viewer/shape_actions.h"
+#include "core/common/error.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/viewer_host.h"
+#include "render/gl_api.h"
 #include "render/pinhole_projection.h"
 #include "render/png_file.h"
 
 namespace dtf::viewer {
 
+namespace {
+
+// The field weights beside the models (assets/field/field.dtfw), for the code editor and the
+// interpolation; a missing or bad file leaves those panels explaining why.
+void loadFieldWeights(ViewerState& state, const ModelFolders& folders) {
+  if (folders.field.empty()) {
+    state.fieldStatus = "No assets folder found: the code editor and interpolation need assets/field/field.dtfw.";
+    return;
+  }
+  const std::filesystem::path file = folders.field.parent_path() / "field.dtfw";
+  try {
+    state.field = std::make_shared<const field::FieldWeights>(field::readFieldWeights(file));
+  } catch (const InputError& e) {
+    state.fieldStatus = e.what();
+  }
+}
+
+// Waits for the GPU (llvmpipe on CPUs) so a frame's time includes its drawing.
+void glFinishForBench(ViewerHost&) { render::gl::Finish(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
 ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std::move(options)) {
   state_.persistSettings = persistSettings;
+  const ModelFolders folders = findModelFolders();
+  detection_ = std::make_unique<DetectionJob>(folders);
+  loadFieldWeights(state_, folders);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");
   if (!options_.framePrefix.empty()) {
     openInput(state_, options_.framePrefix);
@@ -26,7 +62,33 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     else
       state_.status = "No bundled demo (assets/demo) found: open a frame or a folder.";
   }
-  selectObject(state_, options_.select);
+  if (options_.detect && state_.scene) {
+    detection_->start(state_.scene, state_.sceneVersion, options_.refine);
+    finishDetection();
+  }
+  state_.refineIterations = options_.refine;
+  if (!state_.predictions.empty())
+    selectPrediction(state_, options_.select);
+  else
+    selectObject(state_, options_.select);
+  if (!options_.edit.empty()) {
+    if (options_.edit.rfind("object:", 0) == 0) {
+      if (!editPrediction(state_, std::atoi(options_.edit.c_str() + 7)) && state_.error.empty())
+        state_.error = "--edit " + options_.edit + ": no such detected object (add --detect)";
+    } else if (auto c = categoryFromName(options_.edit); c && *c != Category::Distractor) {
+      editTemplate(state_, *c);
+    } else {
+      state_.error = "--edit " + options_.edit + ": expected object:K or a category name";
+    }
+    editorOpen_ = true;
+    state_.viewMode = ViewMode::Shape;
+  }
+  if (!options_.interp.empty()) {
+    startInterpolation(state_, options_.interp);
+    interpolationOpen_ = true;
+  }
+  if (options_.view == "scene") state_.viewMode = ViewMode::Scene;
+  if (options_.view == "shape") state_.viewMode = ViewMode::Shape;
   if (options_.imageMode == "depth") state_.imageMode = ImageMode::Depth;
   if (!options_.panels.empty()) {
     auto wanted = [&](const char* name) {
@@ -39,6 +101,9 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     imageOpen_ = wanted("image");
     objectsOpen_ = wanted("objects");
     helpOpen_ = wanted("help");
+    editorOpen_ = wanted("editor");
+    interpolationOpen_ = wanted("interp");
+    exportOpen_ = wanted("export");
   }
 }
 
@@ -47,6 +112,8 @@ void ViewerApp::drawMenuBar() {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Previous frame", "PageUp")) stepFrame(state_, -1);
     if (ImGui::MenuItem("Next frame", "PageDown")) stepFrame(state_, +1);
+    if (ImGui::MenuItem("Export...", nullptr)) exportOpen_ = true;
+    if (ImGui::MenuItem("Save screenshot", "F12")) state_.screenshotRequest = exportPanel_.screenshot;
     if (ImGui::BeginMenu("Recent", !state_.settings.recent.empty())) {
       for (const std::string& r : std::vector<std::string>(state_.settings.recent))
         if (ImGui::MenuItem(r.c_str())) openInput(state_, r);
@@ -61,7 +128,13 @@ void ViewerApp::drawMenuBar() {
     ImGui::MenuItem("Frame", nullptr, &frameOpen_);
     ImGui::MenuItem("Image", nullptr, &imageOpen_);
     ImGui::MenuItem("Objects", nullptr, &objectsOpen_);
+    ImGui::MenuItem("Latent code", nullptr, &editorOpen_);
+    ImGui::MenuItem("Interpolation", nullptr, &interpolationOpen_);
+    ImGui::MenuItem("Export", nullptr, &exportOpen_);
     ImGui::MenuItem("Help", "F1", &helpOpen_);
+    ImGui::Separator();
+    bool shapeView = state_.viewMode == ViewMode::Shape;
+    if (ImGui::MenuItem("Shape view", "Tab", &shapeView)) state_.viewMode = shapeView ? ViewMode::Shape : ViewMode::Scene;
     ImGui::Separator();
     if (ImGui::MenuItem("Reset view", "R")) resetView(state_);
     if (ImGui::MenuItem("Sensor view", "C")) snapToSensor(state_);
@@ -79,12 +152,22 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   // User UI first: it may change what the panels and the scene show.
   drawMenuBar();
   if (handleShortcuts(state_, &helpOpen_)) quit_ = true;
+  pollDetection();
+  state_.interacting = ImGui::IsAnyItemActive();
+  updateShapes(state_, deltaSeconds);
   // Panels.
-  if (sceneOpen_) scenePanel_.draw(state_, &sceneOpen_);
-  if (frameOpen_) framePanel_.draw(state_, &frameOpen_);
-  if (imageOpen_) imagePanel_.draw(state_, scene, &imageOpen_);
+  // The shape view is about one shape: the frame's panels step aside for the shape's.
+  const bool sceneView = state_.viewMode == ViewMode::Scene;
+  if (sceneOpen_ && sceneView) scenePanel_.draw(state_, &sceneOpen_);
+  if (frameOpen_ && sceneView) framePanel_.draw(state_, &frameOpen_);
+  if (imageOpen_ && sceneView) imagePanel_.draw(state_, scene, &imageOpen_);
   if (objectsOpen_) objectsPanel_.draw(state_, &objectsOpen_);
   if (helpOpen_) helpPanel_.draw(state_, &helpOpen_);
+  if (editorOpen_) editorPanel_.draw(state_, &editorOpen_);
+  if (interpolationOpen_) interpolationPanel_.draw(state_, &interpolationOpen_);
+  if (exportOpen_) exportPanel_.draw(state_, &exportOpen_);
+  // Editing or interpolating opens its panel.
+  if (state_.editor.active() && state_.shapeSource == ShapeSource::Editor && state_.viewMode == ViewMode::Shape) editorOpen_ = true;
   drawErrorPopup(state_);
   // Scene.
   render::OffscreenRenderer& renderer = host.renderer();
@@ -93,9 +176,88 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   scene.draw(renderer, state_);
   // ImGui::Render over the scene, then show.
   host.endFrame();
+  saveScreenshot(host);
   ++state_.frameNumber;
   state_.frameSeconds = deltaSeconds;
   return !quit_;
+}
+
+void ViewerApp::pollDetection() {
+  if (state_.detectRequested) {
+    state_.detectRequested = false;
+    if (state_.scene) detection_->start(state_.scene, state_.sceneVersion, state_.refineIterations);
+  }
+  if (std::optional<DetectionOutcome> outcome = detection_->take()) applyDetections(state_, std::move(*outcome));
+  objectsPanel_.busy = detection_->running();
+  objectsPanel_.progress = objectsPanel_.busy ? detection_->progress() : "";
+}
+
+void ViewerApp::finishDetection() {
+  detection_->wait();
+  if (std::optional<DetectionOutcome> outcome = detection_->take()) applyDetections(state_, std::move(*outcome));
+}
+
+void ViewerApp::saveScreenshot(ViewerHost& host) {
+  if (state_.screenshotRequest.empty()) return;
+  const std::string path = state_.screenshotRequest;
+  state_.screenshotRequest.clear();
+  try {
+    render::writePng(path, host.renderer().readColor());
+    state_.status = "saved " + path;
+  } catch (const std::exception& e) {
+    state_.error = e.what();
+  }
+}
+
+// --bench: what the issue asks the viewer to measure, medians over repeated runs on this machine.
+int ViewerApp::runBench(ViewerHost& host, SceneView& scene) {
+  using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  std::vector<double> frameMs;
+  for (int i = 0; i < 30; ++i) {
+    const auto t0 = clock::now();
+    frame(host, scene, 1.f / 60.f);
+    glFinishForBench(host);
+    frameMs.push_back(ms(t0, clock::now()));
+  }
+  std::cout << "bench: 3D view frame (full demo scene, " << host.renderer().width() << "x" << host.renderer().height()
+            << "): median " << median(frameMs) << " ms over 30 frames\n";
+  if (state_.field) {
+    std::vector<double> coarse, fine;
+    CodeEditor editor;
+    editor.begin(*state_.field, Category::Mug, {}, -1);
+    for (int i = 0; i < 7; ++i) {
+      editor.setCoefficient(0, -1.f + 0.3f * static_cast<float>(i));
+      editor.shape.update(*state_.field, true);
+      coarse.push_back(editor.shape.lastMeshMs());
+      editor.shape.update(*state_.field, false);
+      fine.push_back(editor.shape.lastMeshMs());
+    }
+    std::cout << "bench: code slider re-mesh (mug, 2 threads, correspondence colours): coarse "
+              << editor.shape.options.coarseResolution << "^3 median " << median(coarse) << " ms, fine "
+              << editor.shape.options.fineResolution << "^3 median " << median(fine) << " ms\n";
+  }
+  if (state_.scene) {
+    std::vector<double> detectMs;
+    for (int i = 0; i < 4; ++i) {
+      const auto t0 = clock::now();
+      detection_->start(state_.scene, state_.sceneVersion, state_.refineIterations);
+      while (detection_->running()) frame(host, scene, 1.f / 60.f);
+      finishDetection();
+      frame(host, scene, 1.f / 60.f);  // the boxes on screen
+      glFinishForBench(host);
+      if (i > 0) detectMs.push_back(ms(t0, clock::now()));  // the first run loads the models
+      if (!state_.error.empty()) {
+        std::cout << "bench: Detect: " << state_.error << "\n";
+        break;
+      }
+    }
+    if (!detectMs.empty())
+      std::cout << "bench: Detect to boxes on screen (refine " << state_.refineIterations << ", "
+                << state_.predictions.size() << " objects): median " << median(detectMs) << " ms over "
+                << detectMs.size() << " runs\n";
+  }
+  return 0;
 }
 
 int ViewerApp::run() {
@@ -118,6 +280,7 @@ int ViewerApp::run() {
   const long frames = options_.frames > 0 ? options_.frames : (options_.headless ? 3 : 0);
 
   SceneView scene;
+  if (options_.bench) return runBench(*host, scene);
   auto last = std::chrono::steady_clock::now();
   // Headless frames advance a fixed 1/60 s, so pictures do not depend on timing.
   float delta = 1.f / 60.f;

@@ -4,9 +4,14 @@
 //   3. the panels, each draw(state, &open);
 //   4. the scene (camera input, then the 3D layers) into the renderer;
 //   5. host.endFrame: ImGui::Render drawn over the scene, shown in the window;
-//   6. after the last frame (--frames), the screenshot.
+//   6. a requested screenshot (button, F12), and after the last frame (--frames) the final one.
+// Detect runs on a worker (detection_job.h) polled at step 2; shapes re-mesh at step 2 too.
 #pragma once
+#include <memory>
+
+#include "app/viewer/detection_job.h"
 #include "app/viewer/panels.h"
+#include "app/viewer/shape_panels.h"
 #include "app/viewer/viewer_options.h"
 #include "app/viewer/viewer_state.h"
 
@@ -26,9 +31,15 @@ class ViewerApp {
   // One frame on `host` (public so tests can step the loop headless).
   bool frame(ViewerHost& host, SceneView& scene, float deltaSeconds);
   ViewerState& state() { return state_; }
+  DetectionJob& detection() { return *detection_; }
+  // Headless and tests: blocks until a running Detect has finished and applies its outcome.
+  void finishDetection();
 
  private:
   void drawMenuBar();
+  void pollDetection();
+  void saveScreenshot(ViewerHost& host);
+  int runBench(ViewerHost& host, SceneView& scene);
 
   ViewerOptions options_;
   ViewerState state_;
@@ -37,7 +48,12 @@ class ViewerApp {
   ImagePanel imagePanel_;
   ObjectsPanel objectsPanel_;
   HelpPanel helpPanel_;
+  EditorPanel editorPanel_;
+  InterpolationPanel interpolationPanel_;
+  ExportPanel exportPanel_;
+  std::unique_ptr<DetectionJob> detection_;
   bool sceneOpen_ = true, frameOpen_ = true, imageOpen_ = true, objectsOpen_ = true, helpOpen_ = false;
+  bool editorOpen_ = false, interpolationOpen_ = false, exportOpen_ = false;
   bool quit_ = false;
 };
 

@@ -13,8 +13,14 @@ struct ViewerOptions {
   std::string framePrefix;      // a NOCS-layout frame prefix, a folder of frames or a data set root
   bool noDemo = false;          // start empty instead of opening the bundled demo
   int select = -1;              // ground-truth object to select after opening
-  std::vector<std::string> panels;  // panels to show ("scene", "frame", "image", "objects", "help"); empty: defaults
+  std::vector<std::string> panels;  // panels to show ("scene", "frame", "image", "objects", "help", "editor", "interp", "export"); empty: defaults
   std::string imageMode;        // "color" or "depth"
+  bool detect = false;          // run Detect on the opened frame before the first frame is drawn
+  int refine = 0;               // refinement iterations for Detect
+  std::string interp;           // "A,B[,T]": start an interpolation (interpolation.h's endpoint names)
+  std::string edit;             // "object:K" or a category: open the code editor on it
+  std::string view;             // "scene" or "shape"
+  bool bench = false;           // print frame, re-mesh and Detect timings (median) and quit
 };
 
 // "1280x800" -> width, height; throws std::invalid_argument otherwise.

@@ -4,8 +4,11 @@
 #include <memory>
 #include <string>
 
+#include "app/viewer/code_editor.h"
 #include "app/viewer/frame_list.h"
 #include "app/viewer/frame_scene.h"
+#include "app/viewer/interpolation.h"
+#include "app/viewer/predicted_objects.h"
 #include "app/viewer/viewer_settings.h"
 #include "core/geometry/camera_intrinsics.h"
 #include "render/orbit_camera.h"
@@ -13,6 +16,10 @@
 namespace dtf::viewer {
 
 enum class ImageMode { Color, Depth };
+// Scene: the frame in the camera frame. Shape: one field shape (the code editor's or the
+// interpolation's) alone at the origin of its canonical frame.
+enum class ViewMode { Scene, Shape };
+enum class ShapeSource { Editor, Interpolation };
 
 struct ViewerState {
   render::OrbitCamera camera = defaultCamera();
@@ -31,6 +38,27 @@ struct ViewerState {
   long sceneVersion = 0;                    // bumped whenever `scene` changes (GPU copies follow)
   int selected = -1;                        // index into scene->groundTruth, -1 for none
 
+  // Detect (the pipeline's objects on the open frame, red boxes).
+  std::vector<PredictedObject> predictions;
+  long predictionsVersion = 0;  // bumped whenever `predictions` (or their meshes) change
+  int selectedPrediction = -1;
+  bool showPredictions = true, showGroundTruth = true;
+  int refineIterations = 0;
+  bool detectRequested = false;  // the Detect button; the app starts the worker
+  std::string detectStatus;      // last run: objects found, time; or what is missing
+
+  // The deformable template field without libtorch (assets/field/field.dtfw); null when absent.
+  std::shared_ptr<const field::FieldWeights> field;
+  std::string fieldStatus;
+  CodeEditor editor;
+  Interpolation interpolation;
+  ViewMode viewMode = ViewMode::Scene;
+  ShapeSource shapeSource = ShapeSource::Editor;
+  render::OrbitCamera shapeCamera = defaultShapeCamera();
+  bool interacting = false;  // a slider is being dragged: shapes re-mesh coarse
+
+  std::string screenshotRequest;  // written after the next frame, then cleared
+
   std::string error;   // shown in a modal popup until dismissed; the previous scene stays
   std::string status;  // one line shown in the frame panel
   ViewerSettings settings;
@@ -39,6 +67,15 @@ struct ViewerState {
   long frameNumber = 0;
   float frameSeconds = 0.f;
 
+  // The shape view: the canonical frame's origin from the front-right, above.
+  static render::OrbitCamera defaultShapeCamera() {
+    render::OrbitCamera c;
+    c.target = {0.f, 0.f, 0.f};
+    c.distance = 2.0f;
+    c.yawRadians = 2.5f;
+    c.pitchRadians = 0.5f;
+    return c;
+  }
   // Orbit view of the space in front of the sensor: 1 m ahead, seen from above-left.
   static render::OrbitCamera defaultCamera() {
     render::OrbitCamera c;

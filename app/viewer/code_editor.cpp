@@ -1,0 +1,48 @@
+#include "app/viewer/code_editor.h"
+
+namespace dtf::viewer {
+
+void CodeEditor::begin(const field::FieldWeights& weights, Category category, const std::vector<float>& v, int prediction) {
+  weights_ = &weights;
+  active_ = true;
+  prediction_ = prediction;
+  category_ = templateCategory_ = category;
+  pca_ = categoryCodePca(weights, category);
+  start_ = v;
+  start_.resize(static_cast<size_t>(weights.deformNet.codeDim), 0.f);
+  code_ = start_;
+  shape.setCode(shapeCode());
+}
+
+void CodeEditor::setCoefficient(int k, float value) {
+  if (!active_ || k < 0 || k >= pca_.components()) return;
+  const float delta = value - coefficients()[static_cast<size_t>(k)];
+  for (size_t i = 0; i < code_.size(); ++i) code_[i] += pca_.directions(static_cast<long>(i), k) * pca_.stddev[k] * delta;
+  shape.setCode(shapeCode());
+}
+
+void CodeEditor::setValue(int i, float value) {
+  if (!active_ || i < 0 || i >= static_cast<int>(code_.size())) return;
+  code_[static_cast<size_t>(i)] = value;
+  shape.setCode(shapeCode());
+}
+
+void CodeEditor::setTemplateCategory(Category c) {
+  if (!active_) return;
+  templateCategory_ = c;
+  shape.setCode(shapeCode());
+}
+
+void CodeEditor::reset() {
+  if (!active_) return;
+  code_ = start_;
+  templateCategory_ = category_;
+  shape.setCode(shapeCode());
+}
+
+field::ShapeCode CodeEditor::shapeCode() const {
+  if (!weights_) return {};
+  return field::deformedTemplate(*weights_, templateCategory_, code_);
+}
+
+}  // namespace dtf::viewer

@@ -1,0 +1,113 @@
+#include "app/viewer/detection_job.h"
+
+#include <chrono>
+
+#include "app/viewer/frame_list.h"
+#include "core/common/error.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/pipeline_estimator.h"
+#include "core/nets/pose_model_io.h"
+#include "core/nets/torch_runtime.h"
+
+namespace dtf::viewer {
+
+struct DetectionJob::Models {
+  nets::DetectorModel detector;
+  nets::PoseNetwork pose;
+  nets::FieldModel field;
+};
+
+ModelFolders findModelFolders() {
+  const std::filesystem::path demo = findDemoFolder();
+  if (demo.empty()) return {};
+  const std::filesystem::path assets = demo.parent_path();
+  return {assets / "detector", assets / "pose", assets / "field" / "model"};
+}
+
+std::string missingModels(const ModelFolders& f) {
+  if (f.detector.empty()) return "No assets folder found beside the program or the working folder.";
+  std::string missing;
+  if (!std::filesystem::exists(f.detector / "detector.pt")) missing += " detector (" + f.detector.string() + ")";
+  if (!std::filesystem::exists(f.pose / "pose_manifest.json")) missing += " pose (" + f.pose.string() + ")";
+  if (!std::filesystem::exists(f.field / "manifest.json")) missing += " field (" + f.field.string() + ")";
+  return missing.empty() ? "" : "Detect needs trained models; missing:" + missing + ". See assets/*/COMMAND.md.";
+}
+
+DetectionJob::DetectionJob(ModelFolders folders) : folders_(std::move(folders)) {}
+
+DetectionJob::~DetectionJob() { wait(); }
+
+void DetectionJob::wait() {
+  if (worker_.joinable()) worker_.join();
+}
+
+bool DetectionJob::start(std::shared_ptr<const FrameScene> scene, long sceneVersion, int refineIterations) {
+  if (running_ || !scene) return false;
+  wait();  // the previous (finished) worker
+  running_ = true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    progress_ = models_ ? "running the pipeline" : "loading the models";
+  }
+  worker_ = std::thread(&DetectionJob::work, this, std::move(scene), sceneVersion, refineIterations);
+  return true;
+}
+
+std::string DetectionJob::progress() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return progress_;
+}
+
+std::optional<DetectionOutcome> DetectionJob::take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<DetectionOutcome> out = std::move(outcome_);
+  outcome_.reset();
+  return out;
+}
+
+void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersion, int refineIterations) {
+  DetectionOutcome outcome;
+  outcome.sceneVersion = sceneVersion;
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!models_) {
+      const std::string missing = missingModels(folders_);
+      if (!missing.empty()) throw InputError("", missing);
+      // One torch thread: the other core keeps the window drawing.
+      nets::configureTorchThreads(1);
+      models_ = std::make_unique<Models>(Models{nets::DetectorModel::load(folders_.detector, torch::kCPU),
+                                                nets::loadPoseModel(folders_.pose), nets::loadFieldModel(folders_.field)});
+      std::lock_guard<std::mutex> lock(mutex_);
+      progress_ = "running the pipeline";
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    nets::PipelineOptions options;
+    options.refineIterations = refineIterations;
+    options.meshes = true;
+    const nets::PipelineResult result =
+        nets::runPipeline(models_->detector, models_->pose, models_->field, scene->frame, options);
+    for (const nets::PipelineObject& o : result.objects) {
+      PredictedObject p;
+      p.category = o.category;
+      p.score = o.score;
+      p.pose = o.pose;
+      p.deformCode = o.deformCode;
+      p.mesh = o.mesh;
+      p.points = o.points;
+      outcome.objects.push_back(std::move(p));
+    }
+    matchToGroundTruth(outcome.objects, scene->groundTruth);
+    outcome.loadSeconds = std::chrono::duration<double>(t1 - t0).count();
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome_ = std::move(outcome);
+    progress_.clear();
+  }
+  running_ = false;
+}
+
+}  // namespace dtf::viewer

@@ -1,0 +1,62 @@
+// Detect in the viewer: the full pipeline (detector, pose regression, optional refinement, the
+// field's meshes) on a worker thread, so the window keeps drawing; the UI polls for the outcome.
+// Models are loaded on the worker at the first run and kept.
+#pragma once
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/viewer/frame_scene.h"
+#include "app/viewer/predicted_objects.h"
+
+namespace dtf::viewer {
+
+struct ModelFolders {
+  std::filesystem::path detector, pose, field;  // assets/detector, assets/pose, assets/field/model
+};
+// The shipped models beside the bundled demo (frame_list.h's search); empty paths when not found.
+ModelFolders findModelFolders();
+// "" when every folder holds a trained model, else what is missing and how to make it.
+std::string missingModels(const ModelFolders& folders);
+
+struct DetectionOutcome {
+  long sceneVersion = -1;  // the scene it ran on (a stale outcome is dropped)
+  std::vector<PredictedObject> objects;
+  std::string error;   // non-empty: the run failed (InputError text)
+  double seconds = 0;  // wall time of the run, model loading excluded
+  double loadSeconds = 0;
+};
+
+class DetectionJob {
+ public:
+  explicit DetectionJob(ModelFolders folders);
+  ~DetectionJob();  // waits for a running job
+  DetectionJob(const DetectionJob&) = delete;
+  DetectionJob& operator=(const DetectionJob&) = delete;
+
+  // Starts a run on `scene` unless one is running (returns false then).
+  bool start(std::shared_ptr<const FrameScene> scene, long sceneVersion, int refineIterations);
+  bool running() const { return running_; }
+  std::string progress() const;  // what the worker is doing
+  std::optional<DetectionOutcome> take();  // the finished run's outcome, once
+  void wait();                             // blocks until no run is in flight
+
+ private:
+  struct Models;
+  void work(std::shared_ptr<const FrameScene> scene, long sceneVersion, int refineIterations);
+
+  ModelFolders folders_;
+  std::unique_ptr<Models> models_;
+  std::thread worker_;
+  std::atomic<bool> running_{false};
+  mutable std::mutex mutex_;
+  std::string progress_;
+  std::optional<DetectionOutcome> outcome_;
+};
+
+}  // namespace dtf::viewer

@@ -1,0 +1,64 @@
+// A shape of the field that follows a code being edited: re-meshed with the libtorch-free
+// evaluator (core/field) whenever the code changes, coarse while the user is dragging and fine
+// once they let go, so a slider stays interactive. Optionally also the dense correspondence
+// (vertex colours from template coordinates p + o), offset glyphs (p -> p + o) and an SDF slice.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "core/field/field_weights.h"
+#include "core/field/shape_code.h"
+#include "core/geometry/triangle_mesh.h"
+
+namespace dtf::viewer {
+
+struct LiveShapeOptions {
+  int coarseResolution = 32;  // while dragging
+  int fineResolution = 64;    // once released
+  int threads = 2;
+  bool correspondenceColors = true;  // colour by template coordinate (+0.5 as RGB), else none
+  bool offsets = false;              // glyphs from every `offsetStride`-th vertex p to p + o
+  int offsetStride = 12;
+  bool slice = false;  // the SDF on the plane z = sliceZ (canonical frame), a grid of coloured points
+  float sliceZ = 0.f;
+  int sliceResolution = 96;
+};
+
+class LiveShape {
+ public:
+  void setCode(const field::ShapeCode& code);
+  const field::ShapeCode& code() const { return code_; }
+  bool hasCode() const { return hasCode_; }
+
+  // Re-meshes if the code (or an option that changes the picture) changed since the last mesh,
+  // or if a coarse mesh is showing and the user stopped interacting. Returns true when anything
+  // visible changed. Throws InputError when the code does not fit the weights.
+  bool update(const field::FieldWeights& weights, bool interacting);
+
+  LiveShapeOptions options;
+  const TriangleMesh& mesh() const { return mesh_; }
+  const std::vector<Eigen::Vector3f>& offsetEnds() const { return offsetEnds_; }  // pairs p, p + o
+  const PointCloud& slice() const { return slice_; }
+  long version() const { return version_; }  // bumped on every visible change
+  int meshResolution() const { return meshResolution_; }
+  double lastMeshMs() const { return lastMeshMs_; }  // the extraction time of the current mesh
+
+ private:
+  field::ShapeCode code_;
+  bool hasCode_ = false;
+  bool dirty_ = false;
+  LiveShapeOptions built_;  // the options the current picture was made with
+  TriangleMesh mesh_;
+  std::vector<Eigen::Vector3f> offsetEnds_;
+  PointCloud slice_;
+  long version_ = 0;
+  int meshResolution_ = 0;
+  double lastMeshMs_ = 0;
+};
+
+// Diverging colours for SDF values: blue inside, white on the surface, red outside, saturating at
+// +-range.
+Eigen::Vector3f sdfColor(float sdf, float range);
+
+}  // namespace dtf::viewer

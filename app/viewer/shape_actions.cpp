@@ -1,0 +1,119 @@
+#include "app/viewer/shape_actions.h"
+
+#include <sstream>
+
+#include "core/common/error.h"
+
+namespace dtf::viewer {
+
+bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
+  if (outcome.sceneVersion != state.sceneVersion) return false;
+  if (!outcome.error.empty()) {
+    state.error = outcome.error;
+    state.detectStatus = "Detect failed.";
+    return false;
+  }
+  state.predictions = std::move(outcome.objects);
+  ++state.predictionsVersion;
+  state.selectedPrediction = -1;
+  if (state.editor.prediction() >= 0) state.editor = CodeEditor{};
+  std::ostringstream s;
+  s.precision(2);
+  s << std::fixed << state.predictions.size() << " object(s) in " << outcome.seconds << " s";
+  if (outcome.loadSeconds > 0.05) s << " (+" << outcome.loadSeconds << " s loading models)";
+  state.detectStatus = s.str();
+  return true;
+}
+
+void clearPredictions(ViewerState& state) {
+  state.predictions.clear();
+  ++state.predictionsVersion;
+  state.selectedPrediction = -1;
+  state.detectStatus.clear();
+  if (state.editor.prediction() >= 0) state.editor = CodeEditor{};
+}
+
+void selectPrediction(ViewerState& state, int k) {
+  state.selectedPrediction = k >= 0 && k < static_cast<int>(state.predictions.size()) ? k : -1;
+}
+
+bool editPrediction(ViewerState& state, int k) {
+  if (!state.field) {
+    state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
+    return false;
+  }
+  if (k < 0 || k >= static_cast<int>(state.predictions.size())) return false;
+  selectPrediction(state, k);
+  const PredictedObject& p = state.predictions[static_cast<size_t>(k)];
+  state.editor.begin(*state.field, p.category, p.deformCode, k);
+  state.shapeSource = ShapeSource::Editor;
+  return true;
+}
+
+bool editTemplate(ViewerState& state, Category category) {
+  if (!state.field) {
+    state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
+    return false;
+  }
+  state.editor.begin(*state.field, category, {}, -1);
+  state.shapeSource = ShapeSource::Editor;
+  return true;
+}
+
+void applyEditorToPrediction(ViewerState& state) {
+  const int k = state.editor.prediction();
+  if (k < 0 || k >= static_cast<int>(state.predictions.size()) || state.editor.shape.mesh().empty()) return;
+  PredictedObject& p = state.predictions[static_cast<size_t>(k)];
+  p.mesh = state.editor.shape.mesh();
+  p.mesh.colors.clear();  // the scene colours objects by their box
+  p.deformCode = state.editor.code();
+  ++state.predictionsVersion;
+}
+
+bool startInterpolation(ViewerState& state, const std::string& spec) {
+  if (!state.field) {
+    state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
+    return false;
+  }
+  try {
+    std::vector<std::string> parts;
+    std::stringstream in(spec);
+    for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
+    if (parts.size() < 2 || parts.size() > 3) throw InputError("--interp " + spec, "expected A,B or A,B,T");
+    float t = 0.5f;
+    if (parts.size() == 3) {
+      size_t used = 0;
+      try {
+        t = std::stof(parts[2], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != parts[2].size() || !(t >= 0.f && t <= 1.f))
+        throw InputError("--interp " + spec, "T must be a number in [0, 1], got '" + parts[2] + "'");
+    }
+    state.interpolation.setEndpoints(resolveEndpoint(parts[0], *state.field, state.predictions),
+                                     resolveEndpoint(parts[1], *state.field, state.predictions));
+    state.interpolation.setT(t);
+  } catch (const InputError& e) {
+    state.error = e.what();
+    return false;
+  }
+  state.shapeSource = ShapeSource::Interpolation;
+  state.viewMode = ViewMode::Shape;
+  return true;
+}
+
+void updateShapes(ViewerState& state, float deltaSeconds) {
+  if (!state.field) return;
+  state.interpolation.advance(deltaSeconds);
+  try {
+    if (state.editor.active() && state.editor.shape.update(*state.field, state.interacting))
+      if (!state.interacting) applyEditorToPrediction(state);
+    if (state.interpolation.ready()) state.interpolation.shape.update(*state.field, state.interacting || state.interpolation.playing);
+  } catch (const InputError& e) {
+    state.error = e.what();
+    state.editor = CodeEditor{};
+  }
+}
+
+}  // namespace dtf::viewer

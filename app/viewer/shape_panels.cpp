@@ -1,0 +1,203 @@
+#include "app/viewer/shape_panels.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/viewer/export_actions.h"
+#include "app/viewer/shape_actions.h"
+#include "core/common/error.h"
+
+namespace dtf::viewer {
+namespace {
+
+// ImGui's text field edits a fixed buffer; this keeps a std::string in step with it.
+bool inputText(const char* label, std::string& text) {
+  char buffer[1024];
+  const size_t len = std::min(text.size(), sizeof(buffer) - 1);
+  std::copy_n(text.c_str(), len, buffer);
+  buffer[len] = 0;
+  const bool changed = ImGui::InputText(label, buffer, sizeof(buffer));
+  text = buffer;
+  return changed;
+}
+
+void meshTiming(const LiveShape& shape) {
+  if (shape.meshResolution() > 0)
+    ImGui::TextDisabled("mesh %d^3: %.0f ms, %zu triangles", shape.meshResolution(), shape.lastMeshMs(),
+                        shape.mesh().triangles.size());
+}
+
+void viewToggle(ViewerState& state, ShapeSource source) {
+  bool shapeView = state.viewMode == ViewMode::Shape && state.shapeSource == source;
+  if (ImGui::Checkbox("Shape view (Tab)", &shapeView)) {
+    state.viewMode = shapeView ? ViewMode::Shape : ViewMode::Scene;
+    state.shapeSource = source;
+  }
+}
+
+}  // namespace
+
+void EditorPanel::draw(ViewerState& state, bool* open) {
+  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Latent code", open)) {
+    ImGui::End();
+    return;
+  }
+  if (!state.field) {
+    ImGui::TextWrapped("%s", state.fieldStatus.empty() ? "No field weights loaded." : state.fieldStatus.c_str());
+    ImGui::End();
+    return;
+  }
+  CodeEditor& e = state.editor;
+  if (!e.active()) {
+    ImGui::TextWrapped("Select a detected object and press Edit (or E), or start from a template:");
+    for (Category c : kCategories) {
+      if (ImGui::SmallButton(categoryName(c).c_str())) {
+        editTemplate(state, c);
+        state.viewMode = ViewMode::Shape;
+      }
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    ImGui::End();
+    return;
+  }
+  if (e.prediction() >= 0)
+    ImGui::Text("Object %d (%s): its deformation code v", e.prediction(), categoryName(e.category()).c_str());
+  else
+    ImGui::Text("Free shape on the %s template", categoryName(e.category()).c_str());
+  viewToggle(state, ShapeSource::Editor);
+  int templ = categoryIndex(e.templateCategory());
+  std::string names;
+  for (Category c : kCategories) names += categoryName(c) + '\0';
+  if (ImGui::Combo("template g", &templ, names.c_str())) e.setTemplateCategory(kCategories[static_cast<size_t>(templ)]);
+  ImGui::Separator();
+  ImGui::TextDisabled("main directions: PCA of the training codes (std)");
+  const std::vector<float> coefficients = e.coefficients();
+  for (int k = 0; k < e.pca().components(); ++k) {
+    float value = coefficients[static_cast<size_t>(k)];
+    char label[32];
+    std::snprintf(label, sizeof label, "PC %d", k + 1);
+    if (ImGui::SliderFloat(label, &value, -3.f, 3.f, "%.2f")) e.setCoefficient(k, value);
+  }
+  if (e.pca().components() == 0) ImGui::TextDisabled("The field has too few training codes of this category.");
+  ImGui::Checkbox("raw values", &showRaw);
+  if (showRaw) {
+    for (int i = 0; i < static_cast<int>(e.code().size()); ++i) {
+      float value = e.code()[static_cast<size_t>(i)];
+      char label[32];
+      std::snprintf(label, sizeof label, "v[%d]", i);
+      if (ImGui::SliderFloat(label, &value, -1.f, 1.f, "%.3f")) e.setValue(i, value);
+    }
+  }
+  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the predicted code" : "Reset to the template")) e.reset();
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) {
+    state.editor = CodeEditor{};
+    state.viewMode = ViewMode::Scene;
+  }
+  meshTiming(e.shape);
+  ImGui::End();
+}
+
+void InterpolationPanel::draw(ViewerState& state, bool* open) {
+  // The right column's top: in the shape view the image panel is hidden.
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetMainViewport()->Size.x - 350, 30), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Interpolation", open)) {
+    ImGui::End();
+    return;
+  }
+  if (!state.field) {
+    ImGui::TextWrapped("%s", state.fieldStatus.empty() ? "No field weights loaded." : state.fieldStatus.c_str());
+    ImGui::End();
+    return;
+  }
+  Interpolation& in = state.interpolation;
+  const std::vector<CodeEndpoint> choices = endpointChoices(*state.field, state.predictions);
+  auto pick = [&](const char* label, int* choice, const std::string& current) {
+    if (ImGui::BeginCombo(label, current.empty() ? "(choose)" : current.c_str())) {
+      for (int i = 0; i < static_cast<int>(choices.size()); ++i)
+        if (ImGui::Selectable(choices[static_cast<size_t>(i)].label.c_str(), *choice == i)) *choice = i;
+      ImGui::EndCombo();
+      return true;
+    }
+    return false;
+  };
+  const bool changedA = pick("A", &choiceA, in.ready() ? in.a().label : "");
+  const bool changedB = pick("B", &choiceB, in.ready() ? in.b().label : "");
+  if ((changedA || changedB) && choiceA >= 0 && choiceB >= 0 && choiceA < static_cast<int>(choices.size()) &&
+      choiceB < static_cast<int>(choices.size()) &&
+      (!in.ready() || in.a().label != choices[static_cast<size_t>(choiceA)].label ||
+       in.b().label != choices[static_cast<size_t>(choiceB)].label)) {
+    in.setEndpoints(choices[static_cast<size_t>(choiceA)], choices[static_cast<size_t>(choiceB)]);
+    state.shapeSource = ShapeSource::Interpolation;
+    state.viewMode = ViewMode::Shape;
+  }
+  if (!in.ready()) {
+    ImGui::TextWrapped("Choose two codes: templates, detected objects or the field's training instances.");
+    ImGui::End();
+    return;
+  }
+  viewToggle(state, ShapeSource::Interpolation);
+  float t = in.t();
+  if (ImGui::SliderFloat("t", &t, 0.f, 1.f, "%.2f")) in.setT(t);
+  if (ImGui::Button(in.playing ? "Pause (Space)" : "Play (Space)")) in.playing = !in.playing;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("speed", &in.speed, 0.05f, 2.f, "%.2f /s");
+  ImGui::Separator();
+  ImGui::TextDisabled("deformation");
+  LiveShapeOptions& o = in.shape.options;
+  ImGui::Checkbox("colour by template coordinate", &o.correspondenceColors);
+  ImGui::Checkbox("offset glyphs p -> p + o", &o.offsets);
+  ImGui::Checkbox("SDF slice", &o.slice);
+  if (o.slice) ImGui::SliderFloat("slice z", &o.sliceZ, -0.5f, 0.5f, "%.2f");
+  meshTiming(in.shape);
+  ImGui::TextDisabled("Colours: template x, y, z + 0.5 as red, green, blue:\nthe same part keeps its colour across shapes.");
+  ImGui::End();
+}
+
+void ExportPanel::draw(ViewerState& state, bool* open) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(10, vp->Size.y - 230), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Export", open)) {
+    ImGui::End();
+    return;
+  }
+  if (state.viewMode == ViewMode::Shape) {
+    ImGui::TextWrapped("The shape on screen (canonical frame).");
+  } else {
+    ImGui::RadioButton("all objects", &scope, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("selected", &scope, 0);
+    ImGui::Checkbox("camera frame (at the pose)", &cameraFrame);
+    ImGui::Checkbox("boxes", &boxes);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!cameraFrame);
+    ImGui::Checkbox("point cloud", &points);
+    ImGui::EndDisabled();
+  }
+  inputText("file (.glb .gltf .ply .obj)", path);
+  if (ImGui::Button("Export")) {
+    try {
+      message = exportObjects(state, {path, scope == 1, cameraFrame, points, boxes});
+    } catch (const InputError& e) {
+      state.error = e.what();
+      message.clear();
+    }
+  }
+  ImGui::Separator();
+  inputText("screenshot (.png)", screenshot);
+  if (ImGui::Button("Save screenshot (F12)")) {
+    state.screenshotRequest = screenshot;
+    message = "saved " + screenshot;
+  }
+  if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
+  ImGui::End();
+}
+
+}  // namespace dtf::viewer
