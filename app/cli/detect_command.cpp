@@ -20,6 +20,7 @@
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/io/frame_warnings.h"
 #include "core/io/nocs_frame_reader.h"
 #include "core/nets/detector_model.h"
 #include "core/nets/detector_overlay.h"
@@ -76,7 +77,11 @@ class OwnedPoseStage : public nets::DetectionStage {
 std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs& a) {
   std::vector<std::unique_ptr<nets::DetectionStage>> stages;
   const bool havePose = std::filesystem::exists(std::filesystem::path(a.poseModel) / "pose_manifest.json");
-  if (a.noPose) return stages;
+  if (a.noPose) {
+    if (a.refine > 0 || !a.meshes.empty() || !a.boxes.empty())
+      throw InputError("--no-pose", "--refine, --meshes and --boxes need the pose stage (drop --no-pose)");
+    return stages;
+  }
   if (!havePose) {
     if (a.refine > 0 || !a.meshes.empty() || !a.boxes.empty())
       throw InputError(a.poseModel, "--refine, --meshes and --boxes need a trained pose model (pose_manifest.json) here");
@@ -92,6 +97,7 @@ void runDetect(const DetectArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
   RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
+  for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
   nets::DetectionTiming timing;
   auto dets = model.detect(frame.colorBgr, frame.depthMm, &timing);
 

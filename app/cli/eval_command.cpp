@@ -16,6 +16,7 @@
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/io/nocs_frame_reader.h"
 #include "core/nets/detector_evaluation.h"
 #include "core/nets/detector_reference_codes.h"
 #include "core/nets/field_model_io.h"
@@ -119,6 +120,10 @@ void runEval(const EvalArgs& a) {
     for (const auto& [name, _] : stageRunners()) known += (known.empty() ? "" : ", ") + name;
     throw InputError("--stage", "unknown stage '" + a.stage + "' (known: " + known + ")");
   }
+  // An empty split would print a table "over 0 frames" and exit 0: say what is missing instead.
+  const std::filesystem::path scenes = std::filesystem::path(a.data) / "scenes" / a.split;
+  if (!std::filesystem::is_directory(scenes)) throw InputError(scenes.string(), "no such folder (expected DIR/scenes/<split>)");
+  if (listNocsFrames(scenes.string()).empty()) throw InputError(scenes.string(), "holds no frames (NNNN_color.png)");
   nlohmann::json result = it->second(a);
   writeBytesAtomically(a.out, result.dump(2) + "\n");
   std::cout << "written " << a.out << "\n";

@@ -290,8 +290,8 @@ void registerField(CLI::App& app) {
   mesh->add_option("--instance", a->instance, "a training instance's code");
   mesh->add_option("--code", a->code, "a code JSON from `dtf field fit`");
   mesh->add_option("--interpolate", a->interpolate, "blend towards this training instance");
-  mesh->add_option("--t", a->t, "blend weight 0..1 for --interpolate");
-  mesh->add_option("--res", a->resolution, "cells per axis (8 * 2^k for the sparse hierarchy)");
+  mesh->add_option("--t", a->t, "blend weight 0..1 for --interpolate")->check(CLI::Range(0.0, 1.0));
+  mesh->add_option("--res", a->resolution, "cells per axis (8 * 2^k for the sparse hierarchy)")->check(CLI::Range(2, 1024));
   mesh->add_flag("--dense", a->dense, "dense marching cubes instead of sparse");
   mesh->add_option("--out", a->out, "mesh file (.glb, .gltf, .ply, .obj)")->required();
   mesh->callback([a] { runMesh(*a); });
@@ -309,7 +309,7 @@ void registerField(CLI::App& app) {
   eval->add_option("--data", a->data, "data set folder")->required();
   eval->add_option("--split", a->split, "instance split");
   eval->add_option("--from", a->from, "fit codes from full SDF samples or a partial view")->check(CLI::IsMember({"sdf", "partial"}));
-  eval->add_option("--res", a->resolution, "marching-cubes resolution of the reconstructions");
+  eval->add_option("--res", a->resolution, "marching-cubes resolution of the reconstructions")->check(CLI::Range(2, 1024));
   eval->add_option("--max-per-category", a->maxPerCategory, "at most N instances per category (0 = all)");
   eval->add_option("--out", a->out, "FIELD.json")->required();
   eval->callback([a] { runEval(*a); });
@@ -329,7 +329,7 @@ void registerField(CLI::App& app) {
   common(pics);
   pics->add_option("--data", a->data, "data set folder (reconstructions of its --split)")->required();
   pics->add_option("--split", a->split, "instance split for the reconstructions");
-  pics->add_option("--res", a->resolution, "marching-cubes resolution");
+  pics->add_option("--res", a->resolution, "marching-cubes resolution")->check(CLI::Range(2, 1024));
   pics->add_option("--pair", a->pair, "A,B: training instances to interpolate (default: the first two mugs)");
   pics->add_option("--out-dir", a->outDir, "folder for the PNGs");
   pics->callback([a] { runPictures(*a); });

@@ -25,6 +25,8 @@ namespace {
 struct TrainPoseArgs {
   std::string data, config, out, field, split = "train", device = "cpu";
   int threads = 0;
+  int steps = 0;  // > 0 replaces the config's training.steps (the ablation runs shorter)
+  int stopAfter = 0;
   bool resume = false;
 };
 
@@ -56,6 +58,8 @@ void runTrainPose(const TrainPoseArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::PoseTrainerInputs in;
   in.config = nets::readPoseConfig(a.config);
+  if (a.steps > 0) in.config.training.steps = a.steps;
+  in.config.training.stopAfterStep = a.stopAfter;
 
   std::unique_ptr<nets::FieldModel> field;
   std::unique_ptr<nets::PoseFieldLink> link;
@@ -115,6 +119,9 @@ void registerTrainPose(CLI::App& app) {
   cmd->add_option("--split", args->split, "split to train on")->capture_default_str();
   cmd->add_option("--device", args->device, "cpu or cuda[:N]")->capture_default_str();
   cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--steps", args->steps, "training steps instead of the config's (0 = the config's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--stop-after", args->stopAfter, "stop after step N with a checkpoint (continue later with --resume)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
   cmd->callback([args] { runTrainPose(*args); });
 }

@@ -5,6 +5,7 @@
 
 #include "app/viewer/shape_actions.h"
 #include "core/common/error.h"
+#include "core/io/frame_warnings.h"
 
 namespace dtf::viewer {
 namespace {
@@ -25,6 +26,7 @@ bool show(ViewerState& state, const FrameList& list, int index) {
     if (first) state.camera = cameraForScene(*state.scene);
     state.status = std::to_string(state.scene->groundTruth.size()) + " ground-truth object(s), " +
                    std::to_string(state.scene->cloud.points.size()) + " points";
+    for (const std::string& w : frameWarnings(state.scene->frame)) state.status += "\nwarning: " + w;
     return true;
   } catch (const std::exception& e) {
     state.error = e.what();

@@ -275,7 +275,9 @@ int ViewerApp::run() {
   if (!host) host = makeHeadlessHost(options_.width, options_.height);
   std::cout << "dtf-viewer: " << (options_.headless ? "headless" : "window") << ", OpenGL "
             << host->context().description() << "\n";
-  if (!state_.error.empty()) std::cerr << "dtf-viewer: " << state_.error << "\n";
+  // Headless runs are scripted: a frame that failed to open must fail the run, not give an empty picture.
+  const bool failedToOpen = !state_.error.empty();
+  if (failedToOpen) std::cerr << "dtf-viewer: " << state_.error << "\n";
   // Headless with no frame count: enough frames for ImGui to lay its windows out.
   const long frames = options_.frames > 0 ? options_.frames : (options_.headless ? 3 : 0);
 
@@ -294,7 +296,7 @@ int ViewerApp::run() {
     render::writePng(options_.screenshotPath, host->renderer().readColor());
     std::cout << "dtf-viewer: wrote " << options_.screenshotPath << "\n";
   }
-  return 0;
+  return options_.headless && failedToOpen ? 1 : 0;
 }
 
 }  // namespace dtf::viewer

@@ -35,6 +35,12 @@ void writeFileAtomically(const fs::path& target, const std::function<void(const 
   fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   if (!fs::is_directory(folder)) throw InputError(target.string(), "output folder does not exist");
   if (::access(folder.c_str(), W_OK) != 0) throw InputError(target.string(), "output folder is not writable");
+  // Renaming over a device, FIFO or symlink would silently replace it with a regular file.
+  std::error_code statError;
+  const fs::file_status status = fs::symlink_status(target, statError);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(target.string(), fs::is_directory(status) ? "is a folder, not a file"
+                                                               : "exists and is not a regular file (a device, FIFO or link): not replacing it");
   fs::path tmp = temporaryNameFor(target.parent_path().empty() ? fs::path(".") / target : target);
   try {
     write(tmp);

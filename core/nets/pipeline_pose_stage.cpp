@@ -36,7 +36,9 @@ void PoseStage::run(const RgbdFrame& frame, const std::vector<Detection>& detect
   for (const PipelineDrop& d : res.dropped) objects[d.detection]["dropped"] = d.reason;
   for (const PipelineObject& o : res.objects) {
     nlohmann::json& j = objects[o.detection];
-    for (auto& [key, value] : poseObjectJson(o).items()) j[key] = value;
+    // Named: items() of a temporary would iterate a destroyed object (a crash seen in `dtf detect`).
+    const nlohmann::json pose = poseObjectJson(o);
+    for (auto it = pose.begin(); it != pose.end(); ++it) j[it.key()] = it.value();
     j["code"] = o.deformCode;
     j["pose_points"] = o.points;
     j["refine_iterations"] = options_.refineIterations;

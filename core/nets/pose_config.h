@@ -39,6 +39,9 @@ struct PoseTrainingOptions {
   int64_t logEvery = 20;
   int64_t checkpointEvery = 200;
   uint64_t seed = 1;
+  // Not in the JSON: stop after this step (0: run to `steps`) with a checkpoint, as an interrupted
+  // run would leave it; `dtf train pose --stop-after` uses it to split a run over sessions.
+  int64_t stopAfterStep = 0;
 };
 
 struct PoseConfig {

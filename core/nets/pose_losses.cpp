@@ -28,6 +28,12 @@ torch::Tensor rotationL1Loss(const torch::Tensor& Rtrue, const torch::Tensor& Rp
   return torch::where(symmetric, yOnly, full).mean();
 }
 
+torch::Tensor rawRotationLoss(const torch::Tensor& Rtrue, const torch::Tensor& nine, const torch::Tensor& symmetric) {
+  torch::Tensor full = (Rtrue - nine).pow(2).sum({1, 2}) / 3.0;
+  torch::Tensor yOnly = (Rtrue.select(2, 1) - nine.select(2, 1)).pow(2).sum(1);
+  return torch::where(symmetric, yOnly, full).mean();
+}
+
 torch::Tensor shapeInvariantLoss(const TemplateSdf& templateSdf, const torch::Tensor& templatePoints,
                                  const torch::Tensor& Rtrue, const torch::Tensor& g, const torch::Tensor& codeShift,
                                  double jitter) {

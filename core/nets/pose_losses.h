@@ -18,6 +18,12 @@ torch::Tensor poseChamferLoss(const torch::Tensor& modelPoints, const torch::Ten
 // L1 on the rotation matrix entries; for axis-symmetric objects only on the y column (their
 // rotation about y is undefined). symmetric: B bool.
 torch::Tensor rotationL1Loss(const torch::Tensor& Rtrue, const torch::Tensor& Rpred, const torch::Tensor& symmetric);
+// Squared error of the rotation head's raw 3x3 output (before the SVD) against the true rotation,
+// y column only for axis-symmetric objects. Why: through the SVD alone the regression collapsed to
+// one constant yaw for every object (a yaw spread over the circle drives the best constant x and z
+// columns to zero, where the projection is ill-conditioned and its gradient useless); the raw
+// matrix is a plain regression target with no such trap, and the SVD still projects it at use.
+torch::Tensor rawRotationLoss(const torch::Tensor& Rtrue, const torch::Tensor& nine, const torch::Tensor& symmetric);
 
 // The template network as the pose code sees it: canonical points B x K x 3 and codes B x Z ->
 // SDF B x K. The field's template network T(p, z), frozen (its parameters are not trained here).

@@ -60,6 +60,7 @@ PoseOutput PoseNetworkImpl::forward(const torch::Tensor& points, const torch::Te
   nine = nine + torch::eye(3, points.options()).reshape({1, 9});
   PoseOutput out;
   out.R = nineToRotation(nine);
+  out.nine = nine.reshape({-1, 3, 3});
   torch::Tensor ts = sizeTranslationHead_->forward(torch::cat({feats.fts, c}, 1));
   torch::Tensor tHead = ts.slice(1, 0, 3), sHead = ts.slice(1, 3, 6);
   if (residual) {

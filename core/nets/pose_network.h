@@ -16,6 +16,7 @@ struct PoseOutput {
   torch::Tensor t;     // B x 3 metres, camera frame (the box centre)
   torch::Tensor size;  // B x 3 metres, box extents along the object axes
   torch::Tensor fr;    // B x F rotation features (for the shape-invariant loss)
+  torch::Tensor nine;  // B x 3 x 3 the rotation head's raw matrix, before the SVD projection
 };
 
 class PoseNetworkImpl : public torch::nn::Module {

@@ -96,7 +96,7 @@ PoseLossTerms computePoseLosses(PoseNetwork& net, const PoseBatch& b, const Pose
   torch::Tensor diag = net->meanSizes().index_select(0, b.category).norm(2, 1).clamp_min(1e-3);
   if (s.poseChamfer) L.pose = poseChamferLoss(b.modelPoints, b.R, b.t, b.size, out.R, out.t, out.size);
   if (s.directLoss) {
-    L.rotation = rotationL1Loss(b.R, out.R, b.symmetric);
+    L.rotation = rotationL1Loss(b.R, out.R, b.symmetric) + rawRotationLoss(b.R, out.nine, b.symmetric);
     L.translation = ((out.t - b.t).abs().sum(1) / diag).mean();
     L.size = ((out.size - b.size).abs().sum(1) / diag).mean();
   }
@@ -144,7 +144,6 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   const bool views = config.strategies.viewpointSampling && !in.viewSamples.empty();
   const bool scenes = !in.sceneSamples.empty();
   const int64_t viewPerBatch = !scenes ? opt.batch : views ? std::llround(opt.batch * opt.viewFraction) : 0;
-  std::mt19937 rng(static_cast<uint32_t>(opt.seed * 7919 + start));
   std::uniform_int_distribution<size_t> pickScene(0, scenes ? in.sceneSamples.size() - 1 : 0);
   std::uniform_int_distribution<size_t> pickView(0, views ? in.viewSamples.size() - 1 : 0);
 
@@ -155,6 +154,10 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   int windowCount = 0;
   net->train();
   for (int64_t step = start; step < opt.steps; ++step) {
+    // Every random draw of a step comes from generators seeded by the step number, so a run
+    // resumed from a checkpoint (weights and Adam state) continues exactly as the uninterrupted one.
+    std::mt19937 rng(static_cast<uint32_t>(opt.seed * 7919 + step));
+    torch::manual_seed(static_cast<uint64_t>(opt.seed) * 104729 + static_cast<uint64_t>(step));
     const double lr = cosineLr(opt, step);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     std::vector<const PoseTrainingSample*> batch;
@@ -189,6 +192,15 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
       bar.update(static_cast<int>(step + 1), suffix.str());
     }
     if ((step + 1) % opt.checkpointEvery == 0 && !last) saveCheckpoint(net, optimizer, ckpt, step + 1, elapsed());
+    if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) {
+      saveCheckpoint(net, optimizer, ckpt, step + 1, elapsed());
+      progress << "\nstopped after step " << step + 1 << " of " << opt.steps << " (resume with --resume)\n";
+      PoseTrainingResult stopped;
+      stopped.steps = step + 1;
+      stopped.seconds = elapsed();
+      if (!rows.empty()) stopped.firstLoss = rows.front().total, stopped.lastLoss = rows.back().total;
+      return stopped;
+    }
   }
   bar.finish();
   PoseTrainingResult result;

@@ -18,6 +18,8 @@ torch::Device parseDevice(const std::string& name) {
 }
 
 void configureTorchThreads(int threads) {
+  if (threads < 0 || threads > 512)
+    throw std::invalid_argument("--threads must be 0 (all cores) or 1..512, got " + std::to_string(threads));
   int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   torch::set_num_threads(n);
   static bool interopSet = false;  // libtorch allows setting inter-op threads only once per process

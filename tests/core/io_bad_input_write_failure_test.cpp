@@ -28,6 +28,17 @@ TriangleMesh tetrahedron() {
   m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   return m;
 }
+TEST(IoBadInputWriteFailure, FifoOrSymlinkTargetIsNotReplaced) {
+  const fs::path d = dtf::test::freshTestDir();
+  ASSERT_EQ(::mkfifo((d / "pipe.ply").c_str(), 0644), 0);
+  EXPECT_INPUT_ERROR(writeTriangleMesh(d / "pipe.ply", tetrahedron()), (d / "pipe.ply").string(), "not a regular file");
+  EXPECT_TRUE(fs::is_fifo(d / "pipe.ply"));
+  fs::create_symlink(d / "elsewhere.ply", d / "link.ply");
+  EXPECT_INPUT_ERROR(writeTriangleMesh(d / "link.ply", tetrahedron()), (d / "link.ply").string(), "not a regular file");
+  EXPECT_TRUE(fs::is_symlink(d / "link.ply"));
+  EXPECT_EQ(entriesIn(d), 2u);
+}
+
 }  // namespace
 
 TEST(IoBadInputWriteFailure, ReadOnlyFolderWhenNotRoot) {
@@ -64,7 +75,7 @@ TEST(IoBadInputWriteFailure, FolderWhereCreatingFilesFails) {
 TEST(IoBadInputWriteFailure, TargetThatIsAFolderKeepsItAndLeavesNoTemporary) {
   const fs::path d = dtf::test::freshTestDir();
   fs::create_directories(d / "mesh.ply" / "inside");
-  EXPECT_INPUT_ERROR(writeTriangleMesh(d / "mesh.ply", tetrahedron()), (d / "mesh.ply").string(), "cannot be replaced");
+  EXPECT_INPUT_ERROR(writeTriangleMesh(d / "mesh.ply", tetrahedron()), (d / "mesh.ply").string(), "is a folder");
   EXPECT_TRUE(fs::is_directory(d / "mesh.ply" / "inside"));
   EXPECT_EQ(entriesIn(d), 1u);
 }

@@ -95,6 +95,32 @@ TEST(PoseTrainer, ResumesFromItsCheckpoint) {
   EXPECT_EQ(r.steps, 15);
 }
 
+// An interrupted run resumed from its checkpoint ends with the same weights as the run that was
+// never interrupted (same seed, one thread): weights, Adam state and every random draw carry over.
+TEST(PoseTrainer, ResumedRunEqualsTheUninterruptedOne) {
+  torch::set_num_threads(1);
+  PoseTrainerInputs in = toyInputs(12);
+  in.config.training.checkpointEvery = 4;
+  in.config.training.logEvery = 2;
+  std::ostringstream log;
+  const auto whole = freshDir("whole"), parts = freshDir("parts");
+  trainPoseNetwork(in, whole, torch::kCPU, false, log);
+  PoseTrainerInputs interrupted = in;
+  interrupted.config.training.stopAfterStep = 6;
+  EXPECT_EQ(trainPoseNetwork(interrupted, parts, torch::kCPU, false, log).steps, 6);
+  EXPECT_FALSE(std::filesystem::exists(parts / "pose.pt"));
+  trainPoseNetwork(in, parts, torch::kCPU, true, log);
+  PoseNetwork a = loadPoseModel(whole), b = loadPoseModel(parts);
+  const auto pa = a->named_parameters(), pb = b->named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& item : pa) {
+    const torch::Tensor* other = pb.find(item.key());
+    ASSERT_NE(other, nullptr) << item.key();
+    EXPECT_TRUE(torch::equal(item.value(), *other)) << item.key() << " differs after resuming";
+  }
+  EXPECT_EQ(csvRows(whole / "log.csv"), csvRows(parts / "log.csv"));
+}
+
 TEST(PoseTrainer, DirectRegressionAblationTrainsToo) {
   torch::set_num_threads(1);
   PoseTrainerInputs in = toyInputs(30);
