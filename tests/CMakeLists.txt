@@ -27,6 +27,7 @@ dtf_add_test_suite(dtf_app_tests app dtf_render dtf_nets dtf_core)
 
 # Command-line and window tests that run the real programs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake OPTIONAL)
 
 # Benchmarks: programs that print timings, not tests (timings are not asserted anywhere).
 add_executable(dtf_bench_marching_cubes ${CMAKE_CURRENT_SOURCE_DIR}/bench/marching_cubes_bench.cpp)

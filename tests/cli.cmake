@@ -1,0 +1,41 @@
+# Bad input through the real command line and viewer (issue 9): each case must exit non-zero with
+# a message naming the file or option, never 0, never a crash (a signal). tests/cli/expect_error.sh checks.
+if(TARGET dtf AND TARGET dtf-viewer)
+  set(DTF_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
+  set(DTF_BAD ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
+  set(DTF_ASSETS ${PROJECT_SOURCE_DIR}/assets)
+  set(DTF_DEMO_FRAME ${PROJECT_SOURCE_DIR}/assets/demo/clean/0000)
+  file(MAKE_DIRECTORY ${DTF_BAD})
+  # name | regex | command...
+  macro(dtf_bad_input name regex)
+    add_test(NAME cli.bad.${name} COMMAND ${DTF_EXPECT} "${regex}" ${ARGN})
+    set_tests_properties(cli.bad.${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+  endmacro()
+  dtf_bad_input(missing_frame "nope/0000_color.png" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_BAD}/nope/0000
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --threads 1)
+  dtf_bad_input(absurd_threads "--threads must be" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --threads 100000)
+  dtf_bad_input(boxes_without_pose "need the pose stage" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --boxes ${DTF_BAD}/b.png --threads 1)
+  dtf_bad_input(mesh_resolution_zero "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model
+                --category mug --res 0 --out ${DTF_BAD}/m.glb --threads 1)
+  dtf_bad_input(mesh_resolution_huge "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model
+                --category mug --res 100000 --out ${DTF_BAD}/m.glb --threads 1)
+  dtf_bad_input(mesh_unknown_extension "m.xyz" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model
+                --category mug --res 16 --out ${DTF_BAD}/m.xyz --threads 1)
+  dtf_bad_input(missing_field_model "nowhere" $<TARGET_FILE:dtf> field mesh --model ${DTF_BAD}/nowhere
+                --category mug --out ${DTF_BAD}/m.glb --threads 1)
+  dtf_bad_input(eval_missing_split "scenes/test" $<TARGET_FILE:dtf> eval --data ${DTF_BAD}/empty-set
+                --out ${DTF_BAD}/e.json --threads 1)
+  dtf_bad_input(viewer_bad_frame "not-a-frame" $<TARGET_FILE:dtf-viewer> --headless --frames 1 --size 320x200
+                --screenshot ${DTF_BAD}/v.png ${DTF_BAD}/not-a-frame)
+  # Truncated weights: the field's torch file, the detector's, and the viewer's .dtfw.
+  add_test(NAME cli.bad.setup_truncated_models COMMAND ${CMAKE_COMMAND} -E chdir ${DTF_BAD} bash -c
+           "${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_model_copy.sh ${DTF_ASSETS}/field/model field-cut field.pt 5000 && ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_model_copy.sh ${DTF_ASSETS}/detector detector-cut detector.pt 3000")
+  set_tests_properties(cli.bad.setup_truncated_models PROPERTIES FIXTURES_SETUP truncated_models)
+  dtf_bad_input(truncated_field_weights "field-cut" $<TARGET_FILE:dtf> field mesh --model ${DTF_BAD}/field-cut
+                --category mug --out ${DTF_BAD}/m.glb --threads 1)
+  dtf_bad_input(truncated_detector_weights "detector-cut" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_BAD}/detector-cut --out ${DTF_BAD}/r.json --threads 1)
+  set_tests_properties(cli.bad.truncated_field_weights cli.bad.truncated_detector_weights PROPERTIES FIXTURES_REQUIRED truncated_models)
+endif()
