@@ -105,11 +105,13 @@ void runFit(const FieldArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::FieldModel model = nets::loadFieldModel(a.model, device);
   TriangleMesh cloud = readTriangleMesh(a.points);
-  std::optional<Eigen::Vector3f> dir;
+  for (size_t i = 0; i < cloud.vertices.size(); ++i)
+    if (!cloud.vertices[i].allFinite())
+      throw InputError(a.points, "point " + std::to_string(i) + " has a coordinate that is not a finite number");  std::optional<Eigen::Vector3f> dir;
   if (!a.viewDir.empty()) {
     Eigen::Vector3f d;
     if (std::sscanf(a.viewDir.c_str(), "%f,%f,%f", &d.x(), &d.y(), &d.z()) != 3 || d.norm() == 0)
-      throw InputError("--view-dir", "expected x,y,z, got '" + a.viewDir + "'");
+      throw InputError("--view-dir", "expected x,y,z of non-zero length, got '" + a.viewDir + "'");
     dir = d.normalized();
   }
   nets::CodeFitData data = nets::fitDataFromObservedPoints(cloud.vertices, dir);

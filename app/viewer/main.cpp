@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--interp", options.interp,
                  "A,B[,T]: interpolate between two codes (a category, a training instance such as mug_0003, "
                  "or object:K after --detect) at T (default 0.5)");
+  app.add_flag("--offsets", options.offsets, "With --interp: draw the offset glyphs p -> p + o");
+  app.add_option("--slice", options.sliceZ, "With --interp: draw the SDF on the plane z = Z (canonical frame)")
+      ->check(CLI::Range(-0.55f, 0.55f));
   app.add_option("--edit", options.edit, "Open the code editor on object:K (after --detect) or a category's template");
   app.add_option("--view", options.view, "3D view: scene or shape")->check(CLI::IsMember({"scene", "shape"}));
   app.add_flag("--bench", options.bench, "Print the viewer's timings (frame, slider re-mesh, Detect) and quit");

@@ -153,7 +153,7 @@ void predictionTable(ViewerState& state) {
   ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
   ImGui::TableSetupColumn("category");
   ImGui::TableSetupColumn("score");
-  ImGui::TableSetupColumn("size (cm)");
+  ImGui::TableSetupColumn("size cm");
   ImGui::TableSetupColumn("IoU");
   ImGui::TableSetupColumn("rot");
   ImGui::TableSetupColumn("trans");
@@ -171,7 +171,7 @@ void predictionTable(ViewerState& state) {
     ImGui::TableNextColumn();
     ImGui::Text("%.2f", p.score);
     ImGui::TableNextColumn();
-    ImGui::Text("%.0f x %.0f x %.0f", 100 * p.pose.size.x(), 100 * p.pose.size.y(), 100 * p.pose.size.z());
+    ImGui::Text("%.0fx%.0fx%.0f", 100 * p.pose.size.x(), 100 * p.pose.size.y(), 100 * p.pose.size.z());
     if (p.groundTruth >= 0) {
       ImGui::TableNextColumn();
       ImGui::Text("%.2f", p.iou);

@@ -74,7 +74,7 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
   for (Category c : kCategories) names += categoryName(c) + '\0';
   if (ImGui::Combo("template g", &templ, names.c_str())) e.setTemplateCategory(kCategories[static_cast<size_t>(templ)]);
   ImGui::Separator();
-  ImGui::TextDisabled("main directions: PCA of the training codes (std)");
+  ImGui::TextDisabled("PCA of the training codes (in std)");
   const std::vector<float> coefficients = e.coefficients();
   for (int k = 0; k < e.pca().components(); ++k) {
     float value = coefficients[static_cast<size_t>(k)];

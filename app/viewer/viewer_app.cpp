@@ -84,6 +84,10 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     state_.viewMode = ViewMode::Shape;
   }
   if (!options_.interp.empty()) {
+    LiveShapeOptions& shape = state_.interpolation.shape.options;
+    shape.offsets = options_.offsets;
+    shape.slice = options_.sliceZ >= -0.55f;
+    if (shape.slice) shape.sliceZ = options_.sliceZ;
     startInterpolation(state_, options_.interp);
     interpolationOpen_ = true;
   }

@@ -20,6 +20,8 @@ struct ViewerOptions {
   std::string interp;           // "A,B[,T]": start an interpolation (interpolation.h's endpoint names)
   std::string edit;             // "object:K" or a category: open the code editor on it
   std::string view;             // "scene" or "shape"
+  bool offsets = false;         // the interpolation shows offset glyphs
+  float sliceZ = -1.f;          // >= -0.55: the interpolation shows the SDF slice at this z
   bool bench = false;           // print frame, re-mesh and Detect timings (median) and quit
 };
 

@@ -94,9 +94,14 @@ void loadDetectorWeights(DetectorNet& net, const std::filesystem::path& file, to
   std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
   for (const auto& p : net->named_parameters()) expected.emplace_back(p.key(), p.value().sizes().vec());
   for (const auto& b : net->named_buffers()) expected.emplace_back(b.key(), b.value().sizes().vec());
+  torch::serialize::InputArchive archive;
   try {
-    torch::serialize::InputArchive archive;
     archive.load_from(file.string(), device);
+  } catch (const c10::Error& e) {
+    throw InputError(file.string(), std::string("cannot read the weights (truncated, or not a torch file): ") +
+                                        e.what_without_backtrace());
+  }
+  try {
     net->load(archive);  // throws on a missing tensor
   } catch (const c10::Error& e) {
     throw InputError(file.string(), std::string("weights do not fit this detector configuration: ") +

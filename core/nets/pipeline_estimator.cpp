@@ -25,6 +25,11 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
   checkFrameForPose(frame);
   PipelineResult res;
   const int64_t vDim = field.net->deformCodes.size(1);
+  // A pose model trained against another field would read its codes as garbage: refuse it.
+  if (pose->templateCodeDim() != field.net->categoryCodes.size(1) || pose->deformationCodeDim() != vDim)
+    throw InputError("pose model", "was trained for a field with codes of " + std::to_string(pose->templateCodeDim()) + "/" +
+                                       std::to_string(pose->deformationCodeDim()) + " values, this field has " +
+                                       std::to_string(field.net->categoryCodes.size(1)) + "/" + std::to_string(vDim));
   std::vector<PoseQuery> queries;
   for (size_t k = 0; k < detections.size(); ++k) {
     const Detection& d = detections[k];
@@ -35,6 +40,12 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
       continue;
     }
     std::vector<Eigen::Vector3f> pts = d.mask.empty() ? std::vector<Eigen::Vector3f>() : maskedPoints(frame, d.mask);
+    // An object reaches at most half its box diagonal from its centre; 0.75 of the category's
+    // mean diagonal around the median keeps all of it and drops what the mask caught behind it.
+    if (o.trimMaskBleed) {
+      const torch::Tensor meanSize = pose->meanSizes()[categoryIndex(d.category)];
+      pts = keepPointsNearMedian(pts, 0.75f * meanSize.norm().item<float>(), static_cast<size_t>(o.minPoints));
+    }
     if (static_cast<int>(pts.size()) < o.minPoints) {
       drop.reason = std::to_string(pts.size()) + " valid depth points under the mask (fewer than " +
                     std::to_string(o.minPoints) + ")";

@@ -21,6 +21,7 @@ struct PipelineOptions {
   int refineIterations = 0;  // IR iterations (0 = the regression alone)
   RefineOptions refine;      // its iterations field is replaced by refineIterations
   int minPoints = 32;        // fewer valid depth points under a mask: the object is dropped
+  bool trimMaskBleed = true; // drop masked points far from the object (pipeline_object_points.h)
   bool inferCode = false;    // replace the detector's v by auto-decoding the observed points
   bool meshes = false;       // extract each object's mesh (canonical frame)
   FieldMeshOptions mesh;

@@ -1,5 +1,7 @@
 #include "core/nets/pipeline_object_points.h"
 
+#include <algorithm>
+
 #include "core/common/error.h"
 #include "core/geometry/depth_back_projection.h"
 
@@ -28,6 +30,22 @@ std::vector<Eigen::Vector3f> maskedPoints(const RgbdFrame& frame, const cv::Mat&
     throw InputError(frame.prefix, "object mask is " + sizeText(mask) + ", not an 8-bit mask of the depth's size " +
                                        sizeText(frame.depthMm));
   return backProjectDepth(frame.depthMm, frame.intrinsics, mask);
+}
+
+std::vector<Eigen::Vector3f> keepPointsNearMedian(const std::vector<Eigen::Vector3f>& points, float radius, size_t minKept) {
+  if (points.empty()) return points;
+  Eigen::Vector3f median;
+  std::vector<float> values(points.size());
+  for (int axis = 0; axis < 3; ++axis) {
+    for (size_t i = 0; i < points.size(); ++i) values[i] = points[i][axis];
+    std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+    median[axis] = values[values.size() / 2];
+  }
+  std::vector<Eigen::Vector3f> kept;
+  kept.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+    if ((p - median).norm() <= radius) kept.push_back(p);
+  return kept.size() >= minKept ? kept : points;
 }
 
 }  // namespace dtf::nets

@@ -18,4 +18,10 @@ void checkFrameForPose(const RgbdFrame& frame);
 // InputError otherwise), camera frame, metres.
 std::vector<Eigen::Vector3f> maskedPoints(const RgbdFrame& frame, const cv::Mat& mask);
 
+// The points of the object itself when a mask bleeds onto what lies behind or beside it (the
+// detector's masks are coarse, at a quarter of the input resolution): keeps the points within
+// `radius` of the cloud's component-wise median, which sits on the object when most of the mask
+// does. Returns the input unchanged when fewer than `minKept` points would be left.
+std::vector<Eigen::Vector3f> keepPointsNearMedian(const std::vector<Eigen::Vector3f>& points, float radius, size_t minKept);
+
 }  // namespace dtf::nets

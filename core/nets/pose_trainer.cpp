@@ -56,8 +56,8 @@ void writeCurve(const std::filesystem::path& file, const std::vector<LogRow>& ro
   std::vector<LossSeries> series(4);
   series[0].name = "total";
   series[1].name = "pose (Chamfer, m)";
-  series[2].name = "t-r (shape-invariant)";
-  series[3].name = "rotation L1";
+  series[2].name = "t-r (shape inv.)";
+  series[3].name = "rotation (L1 + raw)";
   for (const LogRow& r : rows) {
     double v[4] = {r.total, r.pose, r.tr, r.rotation};
     for (int i = 0; i < 4; ++i) {
