@@ -11,7 +11,8 @@ file(GLOB reader_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/core/common/*.cpp
   ${PROJECT_SOURCE_DIR}/core/geometry/*.cpp
   ${PROJECT_SOURCE_DIR}/core/eval/*.cpp
-  ${PROJECT_SOURCE_DIR}/core/io/*.cpp)
+  ${PROJECT_SOURCE_DIR}/core/io/*.cpp
+  ${PROJECT_SOURCE_DIR}/core/field/*.cpp)
 add_library(dtf_fuzz_readers STATIC ${reader_sources} ${PROJECT_SOURCE_DIR}/core/data/sdf_samples.cpp)
 target_include_directories(dtf_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
 get_target_property(core_public_libs dtf_core INTERFACE_LINK_LIBRARIES)
