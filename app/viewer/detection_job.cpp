@@ -83,7 +83,9 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
     const auto t1 = std::chrono::steady_clock::now();
     nets::PipelineOptions options;
     options.refineIterations = refineIterations;
-    options.meshes = true;
+    // Boxes first: the viewer meshes the objects itself afterwards, one per frame, with the
+    // libtorch-free evaluator (shape_actions.h), so the boxes are on screen without waiting.
+    options.meshes = false;
     const nets::PipelineResult result =
         nets::runPipeline(models_->detector, models_->pose, models_->field, scene->frame, options);
     for (const nets::PipelineObject& o : result.objects) {
@@ -92,7 +94,7 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
       p.score = o.score;
       p.pose = o.pose;
       p.deformCode = o.deformCode;
-      p.mesh = o.mesh;
+      p.meshPending = true;
       p.points = o.points;
       outcome.objects.push_back(std::move(p));
     }

@@ -16,6 +16,7 @@ struct PredictedObject {
   ObjectPose pose;
   std::vector<float> deformCode;  // v (the editor starts from it)
   TriangleMesh mesh;              // canonical (diagonal 1), placed with similarityTransform(pose)
+  bool meshPending = false;       // the viewer meshes it after the boxes are on screen
   int points = 0;                 // observed depth points under the mask
   // The ground-truth object of the same category with the highest 3D IoU (-1: none overlaps).
   int groundTruth = -1;

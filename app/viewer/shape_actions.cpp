@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/field/field_mesh.h"
 
 namespace dtf::viewer {
 
@@ -105,6 +106,19 @@ bool startInterpolation(ViewerState& state, const std::string& spec) {
 
 void updateShapes(ViewerState& state, float deltaSeconds) {
   if (!state.field) return;
+  // One pending detection mesh per frame, so the window stays responsive while they appear.
+  for (PredictedObject& p : state.predictions) {
+    if (!p.meshPending) continue;
+    p.meshPending = false;
+    try {
+      const field::FieldEvaluator f(*state.field, field::deformedTemplate(*state.field, p.category, p.deformCode));
+      p.mesh = field::extractShapeMesh(f, {kDetectionMeshResolution, true, 1.5f, 2, true});
+    } catch (const InputError& e) {
+      state.error = e.what();
+    }
+    ++state.predictionsVersion;
+    break;
+  }
   state.interpolation.advance(deltaSeconds);
   try {
     if (state.editor.active() && state.editor.shape.update(*state.field, state.interacting))

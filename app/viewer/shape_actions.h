@@ -26,7 +26,10 @@ void applyEditorToPrediction(ViewerState& state);
 // "A,B,T" (interpolation.h's endpoint names); errors to state.error. Switches to the shape view.
 bool startInterpolation(ViewerState& state, const std::string& spec);
 
-// Re-meshes the live shapes that need it (coarse while state.interacting); advances a playing
+// Cells per axis of the detections' meshes in the scene.
+constexpr int kDetectionMeshResolution = 48;
+
+// Meshes one detection still without a mesh; re-meshes the live shapes that need it (coarse while state.interacting); advances a playing
 // interpolation. Called once per frame.
 void updateShapes(ViewerState& state, float deltaSeconds);
 

@@ -65,6 +65,8 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   if (options_.detect && state_.scene) {
     detection_->start(state_.scene, state_.sceneVersion, options_.refine);
     finishDetection();
+    // A scripted start (--detect) shows the finished scene: every mesh, not the first few.
+    for (size_t k = 0; k < state_.predictions.size(); ++k) updateShapes(state_, 0.f);
   }
   state_.refineIterations = options_.refine;
   if (!state_.predictions.empty())
@@ -242,24 +244,34 @@ int ViewerApp::runBench(ViewerHost& host, SceneView& scene) {
               << editor.shape.options.fineResolution << "^3 median " << median(fine) << " ms\n";
   }
   if (state_.scene) {
-    std::vector<double> detectMs;
+    std::vector<double> boxesMs, meshesMs;
+    auto pending = [&] {
+      for (const PredictedObject& p : state_.predictions)
+        if (p.meshPending) return true;
+      return false;
+    };
     for (int i = 0; i < 4; ++i) {
       const auto t0 = clock::now();
       detection_->start(state_.scene, state_.sceneVersion, state_.refineIterations);
       while (detection_->running()) frame(host, scene, 1.f / 60.f);
-      finishDetection();
-      frame(host, scene, 1.f / 60.f);  // the boxes on screen
+      frame(host, scene, 1.f / 60.f);  // takes the outcome and draws the boxes
       glFinishForBench(host);
-      if (i > 0) detectMs.push_back(ms(t0, clock::now()));  // the first run loads the models
+      const auto boxes = clock::now();
+      while (pending()) frame(host, scene, 1.f / 60.f);
+      glFinishForBench(host);
       if (!state_.error.empty()) {
         std::cout << "bench: Detect: " << state_.error << "\n";
         break;
       }
+      if (i == 0) continue;  // the first run loads the models
+      boxesMs.push_back(ms(t0, boxes));
+      meshesMs.push_back(ms(t0, clock::now()));
     }
-    if (!detectMs.empty())
-      std::cout << "bench: Detect to boxes on screen (refine " << state_.refineIterations << ", "
-                << state_.predictions.size() << " objects): median " << median(detectMs) << " ms over "
-                << detectMs.size() << " runs\n";
+    if (!boxesMs.empty())
+      std::cout << "bench: Detect (refine " << state_.refineIterations << ", " << state_.predictions.size()
+                << " objects): boxes on screen after median " << median(boxesMs) << " ms, every mesh ("
+                << kDetectionMeshResolution << "^3) after " << median(meshesMs) << " ms, over " << boxesMs.size()
+                << " runs\n";
   }
   return 0;
 }
