@@ -6,6 +6,16 @@
 #include "core/field/field_mesh.h"
 
 namespace dtf::viewer {
+namespace {
+
+// The editor and the interpolation need the field's weights; without them say why, once.
+bool requireField(ViewerState& state) {
+  if (state.field) return true;
+  state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
+  return false;
+}
+
+}  // namespace
 
 bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
   if (outcome.sceneVersion != state.sceneVersion) return false;
@@ -39,10 +49,7 @@ void selectPrediction(ViewerState& state, int k) {
 }
 
 bool editPrediction(ViewerState& state, int k) {
-  if (!state.field) {
-    state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
-    return false;
-  }
+  if (!requireField(state)) return false;
   if (k < 0 || k >= static_cast<int>(state.predictions.size())) return false;
   selectPrediction(state, k);
   const PredictedObject& p = state.predictions[static_cast<size_t>(k)];
@@ -52,10 +59,7 @@ bool editPrediction(ViewerState& state, int k) {
 }
 
 bool editTemplate(ViewerState& state, Category category) {
-  if (!state.field) {
-    state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
-    return false;
-  }
+  if (!requireField(state)) return false;
   state.editor.begin(*state.field, category, {}, -1);
   state.shapeSource = ShapeSource::Editor;
   return true;
@@ -72,10 +76,7 @@ void applyEditorToPrediction(ViewerState& state) {
 }
 
 bool startInterpolation(ViewerState& state, const std::string& spec) {
-  if (!state.field) {
-    state.error = state.fieldStatus.empty() ? "No field weights (assets/field/field.dtfw) loaded." : state.fieldStatus;
-    return false;
-  }
+  if (!requireField(state)) return false;
   try {
     std::vector<std::string> parts;
     std::stringstream in(spec);

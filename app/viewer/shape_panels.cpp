@@ -28,6 +28,21 @@ void meshTiming(const LiveShape& shape) {
                         shape.mesh().triangles.size());
 }
 
+// Begins a panel that needs the field's weights; false (window already ended) when it is
+// collapsed or, saying why, when there are no weights.
+bool beginFieldWindow(const char* title, const ViewerState& state, bool* open) {
+  if (!ImGui::Begin(title, open)) {
+    ImGui::End();
+    return false;
+  }
+  if (!state.field) {
+    ImGui::TextWrapped("%s", state.fieldStatus.empty() ? "No field weights loaded." : state.fieldStatus.c_str());
+    ImGui::End();
+    return false;
+  }
+  return true;
+}
+
 void viewToggle(ViewerState& state, ShapeSource source) {
   bool shapeView = state.viewMode == ViewMode::Shape && state.shapeSource == source;
   if (ImGui::Checkbox("Shape view (Tab)", &shapeView)) {
@@ -41,15 +56,7 @@ void viewToggle(ViewerState& state, ShapeSource source) {
 void EditorPanel::draw(ViewerState& state, bool* open) {
   ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Latent code", open)) {
-    ImGui::End();
-    return;
-  }
-  if (!state.field) {
-    ImGui::TextWrapped("%s", state.fieldStatus.empty() ? "No field weights loaded." : state.fieldStatus.c_str());
-    ImGui::End();
-    return;
-  }
+  if (!beginFieldWindow("Latent code", state, open)) return;
   CodeEditor& e = state.editor;
   if (!e.active()) {
     ImGui::TextWrapped("Select a detected object and press Edit (or E), or start from a template:");
@@ -106,15 +113,7 @@ void InterpolationPanel::draw(ViewerState& state, bool* open) {
   // The right column's top: in the shape view the image panel is hidden.
   ImGui::SetNextWindowPos(ImVec2(ImGui::GetMainViewport()->Size.x - 350, 30), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Interpolation", open)) {
-    ImGui::End();
-    return;
-  }
-  if (!state.field) {
-    ImGui::TextWrapped("%s", state.fieldStatus.empty() ? "No field weights loaded." : state.fieldStatus.c_str());
-    ImGui::End();
-    return;
-  }
+  if (!beginFieldWindow("Interpolation", state, open)) return;
   Interpolation& in = state.interpolation;
   const std::vector<CodeEndpoint> choices = endpointChoices(*state.field, state.predictions);
   auto pick = [&](const char* label, int* choice, const std::string& current) {

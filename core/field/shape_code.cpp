@@ -64,7 +64,7 @@ nlohmann::json shapeCodeToJson(const ShapeCode& code) {
   return j;
 }
 
-ShapeCode shapeCodeFromJson(const nlohmann::json& j, const FieldWeights& w, const std::string& where) {
+ShapeCode shapeCodeFromJson(const nlohmann::json& j, int templateCodeDim, int deformCodeDim, const std::string& where) {
   ShapeCode c;
   try {
     const std::string name = j.at("category").get<std::string>();
@@ -77,12 +77,12 @@ ShapeCode shapeCodeFromJson(const nlohmann::json& j, const FieldWeights& w, cons
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where, std::string("not a shape code: ") + e.what());
   }
-  if (static_cast<int>(c.templateCode.size()) != w.templateNet.codeDim)
+  if (static_cast<int>(c.templateCode.size()) != templateCodeDim)
     throw InputError(where, "template_code has " + std::to_string(c.templateCode.size()) + " values, the field expects " +
-                                std::to_string(w.templateNet.codeDim));
-  if (c.deformed && static_cast<int>(c.deformCode.size()) != w.deformNet.codeDim)
+                                std::to_string(templateCodeDim));
+  if (c.deformed && static_cast<int>(c.deformCode.size()) != deformCodeDim)
     throw InputError(where, "deform_code has " + std::to_string(c.deformCode.size()) + " values, the field expects " +
-                                std::to_string(w.deformNet.codeDim));
+                                std::to_string(deformCodeDim));
   return c;
 }
 

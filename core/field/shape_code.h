@@ -1,7 +1,7 @@
 // Which shape of the field to evaluate: a category template g_i, an instance of the full field
 // (g_i deformed by v), a DeepSDF-style code z, or a blend of two of these. The libtorch-free twin
-// of nets::FieldCode (core cannot depend on the networks library); both read and write the same
-// JSON ({"category", "deformed", "template_code", "deform_code"}).
+// of the whole project: nets::FieldCode is this type, so the JSON form
+// ({"category", "deformed", "template_code", "deform_code"}) and the blend exist once.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,7 +29,10 @@ ShapeCode deformedTemplate(const FieldWeights& w, Category category, const std::
 ShapeCode blendCodes(const ShapeCode& a, const ShapeCode& b, float t);
 
 nlohmann::json shapeCodeToJson(const ShapeCode& code);
-// Throws InputError naming `where` on bad content or code lengths that do not match `w`.
-ShapeCode shapeCodeFromJson(const nlohmann::json& j, const FieldWeights& w, const std::string& where);
+// Throws InputError naming `where` on bad content or code lengths other than the given ones.
+ShapeCode shapeCodeFromJson(const nlohmann::json& j, int templateCodeDim, int deformCodeDim, const std::string& where);
+inline ShapeCode shapeCodeFromJson(const nlohmann::json& j, const FieldWeights& w, const std::string& where) {
+  return shapeCodeFromJson(j, w.templateNet.codeDim, w.deformNet.codeDim, where);
+}
 
 }  // namespace dtf::field

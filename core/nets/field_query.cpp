@@ -41,21 +41,7 @@ FieldCode instanceTemplateCode(FieldModel& model, int instance) {
   return {model.categories.at(instance), false, row(model.net->templateCodes, instance), {}};
 }
 
-FieldCode interpolateCodes(const FieldCode& a, const FieldCode& b, float t) {
-  auto lerp = [t](std::vector<float> x, std::vector<float> y) {
-    size_t n = std::max(x.size(), y.size());
-    x.resize(n, 0.f);
-    y.resize(n, 0.f);
-    for (size_t i = 0; i < n; ++i) x[i] = (1 - t) * x[i] + t * y[i];
-    return x;
-  };
-  FieldCode c;
-  c.category = t < 0.5f ? a.category : b.category;
-  c.deformed = a.deformed || b.deformed;
-  c.templateCode = lerp(a.templateCode, b.templateCode);
-  if (c.deformed) c.deformCode = lerp(a.deformCode, b.deformCode);
-  return c;
-}
+FieldCode interpolateCodes(const FieldCode& a, const FieldCode& b, float t) { return field::blendCodes(a, b, t); }
 
 std::vector<float> evaluateField(FieldModel& model, const FieldCode& code, const std::vector<Eigen::Vector3f>& points,
                                  torch::Device device, int batchSize) {
@@ -105,32 +91,10 @@ TriangleMesh extractFieldMesh(FieldModel& model, const FieldCode& code, const Fi
   return marchingCubesSparse(field, grid, sparse, stats);
 }
 
-nlohmann::json fieldCodeToJson(const FieldCode& code) {
-  nlohmann::json j{{"category", categoryName(code.category)}, {"deformed", code.deformed}, {"template_code", code.templateCode}};
-  if (code.deformed) j["deform_code"] = code.deformCode;
-  return j;
-}
+nlohmann::json fieldCodeToJson(const FieldCode& code) { return field::shapeCodeToJson(code); }
 
 FieldCode fieldCodeFromJson(const nlohmann::json& j, const FieldModel& model, const std::string& where) {
-  FieldCode c;
-  try {
-    auto cat = categoryFromName(j.at("category").get<std::string>());
-    if (!cat || *cat == Category::Distractor) throw InputError(where, "unknown category '" + j.at("category").get<std::string>() + "'");
-    c.category = *cat;
-    c.deformed = j.value("deformed", false);
-    c.templateCode = j.at("template_code").get<std::vector<float>>();
-    if (c.deformed) c.deformCode = j.at("deform_code").get<std::vector<float>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where, std::string("not a field code: ") + e.what());
-  }
-  const FieldConfig& cfg = model.net->config;
-  if (static_cast<int>(c.templateCode.size()) != cfg.templateCodeDim)
-    throw InputError(where, "template_code has " + std::to_string(c.templateCode.size()) + " numbers, the model needs " +
-                                std::to_string(cfg.templateCodeDim));
-  if (c.deformed && static_cast<int>(c.deformCode.size()) != cfg.deformCodeDim)
-    throw InputError(where, "deform_code has " + std::to_string(c.deformCode.size()) + " numbers, the model needs " +
-                                std::to_string(cfg.deformCodeDim));
-  return c;
+  return field::shapeCodeFromJson(j, model.net->config.templateCodeDim, model.net->config.deformCodeDim, where);
 }
 
 }  // namespace dtf::nets

@@ -8,20 +8,16 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/field/shape_code.h"
 #include "core/geometry/marching_cubes_grid.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/nets/field_model.h"
 
 namespace dtf::nets {
 
-// The shape a field evaluation describes. deformed: SDF(p) = T(p + o(p, v), templateCode) + ds;
-// otherwise SDF(p) = T(p, templateCode) (a template g_i, or a DeepSDF-style instance code z).
-struct FieldCode {
-  Category category = Category::Bottle;
-  bool deformed = false;
-  std::vector<float> templateCode;  // g_i or z
-  std::vector<float> deformCode;    // v (deformed only)
-};
+// The shape a field evaluation describes (core/field/shape_code.h). deformed: SDF(p) =
+// T(p + o(p, v), templateCode) + ds; otherwise SDF(p) = T(p, templateCode).
+using FieldCode = field::ShapeCode;
 
 FieldCode categoryTemplateCode(FieldModel& model, Category category);  // g_i, no deformation
 FieldCode instanceFieldCode(FieldModel& model, int instance);          // g of its category + its v
