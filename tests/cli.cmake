@@ -38,4 +38,27 @@ if(TARGET dtf AND TARGET dtf-viewer)
   dtf_bad_input(truncated_detector_weights "detector-cut" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_DEMO_FRAME}
                 --model ${DTF_BAD}/detector-cut --out ${DTF_BAD}/r.json --threads 1)
   set_tests_properties(cli.bad.truncated_field_weights cli.bad.truncated_detector_weights PROPERTIES FIXTURES_REQUIRED truncated_models)
+
+  # Inputs that used to give silent wrong answers (a frame missing from a data set, a cloud in the
+  # wrong frame, a folder read as JSON, a viewer exiting 0 on a broken model).
+  add_test(NAME cli.bad.setup_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_bad_inputs.sh ${DTF_ASSETS} ${DTF_BAD}/made)
+  set_tests_properties(cli.bad.setup_inputs PROPERTIES FIXTURES_SETUP bad_inputs)
+  dtf_bad_input(eval_frame_without_colour "0001_color.png: file not found" $<TARGET_FILE:dtf> eval --data ${DTF_BAD}/made/set-missing-colour
+                --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/e.json --threads 1)
+  dtf_bad_input(fit_points_not_canonical "far-points.obj: 40 of 40 points lie outside the canonical cube" $<TARGET_FILE:dtf> field fit
+                --model ${DTF_ASSETS}/field/model --points ${DTF_BAD}/made/far-points.obj --category mug --out ${DTF_BAD}/c.json --threads 1)
+  dtf_bad_input(fit_too_few_points "three-points.obj: has 3 point" $<TARGET_FILE:dtf> field fit
+                --model ${DTF_ASSETS}/field/model --points ${DTF_BAD}/made/three-points.obj --category mug --out ${DTF_BAD}/c.json --threads 1)
+  dtf_bad_input(viewer_truncated_dtfw "field.dtfw: truncated" $<TARGET_FILE:dtf-viewer> --headless --frames 1 --size 320x200
+                --assets ${DTF_BAD}/made/assets-cut-dtfw --edit mug --screenshot ${DTF_BAD}/v.png ${DTF_DEMO_FRAME})
+  set_tests_properties(cli.bad.eval_frame_without_colour cli.bad.fit_points_not_canonical cli.bad.fit_too_few_points
+                       cli.bad.viewer_truncated_dtfw PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  dtf_bad_input(viewer_missing_assets "nowhere/assets: --assets must be a folder" $<TARGET_FILE:dtf-viewer> --headless --frames 1
+                --size 320x200 --assets ${DTF_BAD}/nowhere/assets ${DTF_DEMO_FRAME})
+  dtf_bad_input(detect_folder_as_frame "is a folder; a frame is named by its prefix" $<TARGET_FILE:dtf> detect --no-pose
+                --frame ${PROJECT_SOURCE_DIR}/assets/demo/clean --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --threads 1)
+  dtf_bad_input(detect_overlay_not_png "o.jpg: must be a .png" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --overlay ${DTF_BAD}/o.jpg --threads 1)
+  dtf_bad_input(metrics_pred_is_folder "is a folder, not a file" $<TARGET_FILE:dtf> metrics
+                --gt ${PROJECT_SOURCE_DIR}/tests/data/metrics/gt.json --pred ${DTF_BAD} --out ${DTF_BAD}/m.json)
 endif()

@@ -43,6 +43,7 @@ struct DetectArgs {
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
+  if (file.extension() != ".png") throw InputError(file.string(), "must be a .png file name (the picture is a PNG)");
   std::vector<uchar> bytes;
   if (!cv::imencode(".png", image, bytes)) throw InputError(file.string(), "cannot encode the PNG");
   writeBytesAtomically(file, std::string(bytes.begin(), bytes.end()));
@@ -94,12 +95,16 @@ std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs& 
 
 void runDetect(const DetectArgs& a) {
   nets::configureTorchThreads(a.threads);
+  for (const std::string& png : {a.overlay, a.boxes})
+    if (!png.empty() && std::filesystem::path(png).extension() != ".png")
+      throw InputError(png, "must be a .png file name (the picture is a PNG)");
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
   RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
   for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
+  requireDepthReadings(frame);
   nets::DetectionTiming timing;
-  auto dets = model.detect(frame.colorBgr, frame.depthMm, &timing);
+  auto dets = model.detect(frame, &timing);
 
   const std::filesystem::path out(a.out);
   const std::string stem = (out.parent_path() / out.stem()).string();

@@ -90,6 +90,12 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   });
   if (bar) bar->finish();
   std::cout << ev.table();
+  // Objects without points never reach the metrics as predictions: say so, or a broken depth
+  // channel looks like a bad model.
+  if (ev.droppedObjects > 0)
+    std::cerr << "note: " << ev.droppedObjects
+              << " detected object(s) were dropped before pose estimation (no valid depth in their mask); "
+                 "see \"dropped_objects\" in the report\n";
   nlohmann::json j = ev.toJson();
   j["stage"] = "pipeline";
   j["data"] = a.data;

@@ -18,6 +18,7 @@
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/field/field_mesh.h"
 #include "core/field/field_weights.h"
 #include "core/io/gltf_export.h"
@@ -50,13 +51,7 @@ Category parseCategory(const std::string& name) {
 }
 
 nlohmann::json readJson(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, std::string("not valid JSON: ") + e.what());
-  }
+  return readJsonFile(file);
 }
 
 // --category C | --instance NAME | --code FILE, optionally blended towards --interpolate NAME by --t.
@@ -75,6 +70,29 @@ nets::FieldCode chooseCode(nets::FieldModel& model, const FieldArgs& a) {
   return code;
 }
 
+// Checked before any work, so a typo in --out does not cost a meshing run.
+void requireMeshExtension(const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  if (ext != ".glb" && ext != ".gltf" && ext != ".ply" && ext != ".obj")
+    throw InputError(file, "unsupported mesh format '" + ext + "' (use .glb, .gltf, .ply or .obj)");
+}
+
+// Code inference fits the field's canonical frame (NOCS scale: the object's diagonal is 1, so it
+// lies inside [-0.5, 0.5]^3). A cloud in camera metres or millimetres would "fit" to the clamp
+// value with a zero code, a silent wrong answer: refuse it, and too few points to say anything.
+void checkCanonicalPoints(const std::vector<Eigen::Vector3f>& points, const std::string& file) {
+  constexpr size_t kMinPoints = 16;
+  if (points.size() < kMinPoints)
+    throw InputError(file, "has " + std::to_string(points.size()) + " point(s); code inference needs at least " +
+                               std::to_string(kMinPoints));
+  size_t outside = 0;
+  for (const Eigen::Vector3f& p : points) outside += p.cwiseAbs().maxCoeff() > 1.0f;
+  if (2 * outside > points.size())
+    throw InputError(file, std::to_string(outside) + " of " + std::to_string(points.size()) +
+                               " points lie outside the canonical cube [-1, 1]^3: the points must be in the "
+                               "object's canonical frame (centred, diagonal 1), not in camera coordinates");
+}
+
 void writeMesh(const std::string& file, const TriangleMesh& mesh) {
   std::string ext = std::filesystem::path(file).extension().string();
   if (ext == ".glb" || ext == ".gltf") {
@@ -87,6 +105,7 @@ void writeMesh(const std::string& file, const TriangleMesh& mesh) {
 }
 
 void runMesh(const FieldArgs& a) {
+  requireMeshExtension(a.out);
   torch::Device device = nets::parseDevice(a.device);
   nets::FieldModel model = nets::loadFieldModel(a.model, device);
   nets::FieldCode code = chooseCode(model, a);
@@ -107,7 +126,9 @@ void runFit(const FieldArgs& a) {
   TriangleMesh cloud = readTriangleMesh(a.points);
   for (size_t i = 0; i < cloud.vertices.size(); ++i)
     if (!cloud.vertices[i].allFinite())
-      throw InputError(a.points, "point " + std::to_string(i) + " has a coordinate that is not a finite number");  std::optional<Eigen::Vector3f> dir;
+      throw InputError(a.points, "point " + std::to_string(i) + " has a coordinate that is not a finite number");
+  checkCanonicalPoints(cloud.vertices, a.points);
+  std::optional<Eigen::Vector3f> dir;
   if (!a.viewDir.empty()) {
     Eigen::Vector3f d;
     if (std::sscanf(a.viewDir.c_str(), "%f,%f,%f", &d.x(), &d.y(), &d.z()) != 3 || d.norm() == 0)

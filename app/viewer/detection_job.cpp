@@ -20,7 +20,10 @@ struct DetectionJob::Models {
 ModelFolders findModelFolders() {
   const std::filesystem::path demo = findDemoFolder();
   if (demo.empty()) return {};
-  const std::filesystem::path assets = demo.parent_path();
+  return modelFoldersIn(demo.parent_path());
+}
+
+ModelFolders modelFoldersIn(const std::filesystem::path& assets) {
   return {assets / "detector", assets / "pose", assets / "field" / "model"};
 }
 

@@ -21,6 +21,8 @@ struct ModelFolders {
 };
 // The shipped models beside the bundled demo (frame_list.h's search); empty paths when not found.
 ModelFolders findModelFolders();
+// The model folders of an assets folder (ASSETS/detector, ASSETS/pose, ASSETS/field/model).
+ModelFolders modelFoldersIn(const std::filesystem::path& assets);
 // "" when every folder holds a trained model, else what is missing and how to make it.
 std::string missingModels(const ModelFolders& folders);
 

@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   app.add_option("--edit", options.edit, "Open the code editor on object:K (after --detect) or a category's template");
   app.add_option("--view", options.view, "3D view: scene or shape")->check(CLI::IsMember({"scene", "shape"}));
   app.add_flag("--bench", options.bench, "Print the viewer's timings (frame, slider re-mesh, Detect) and quit");
+  app.add_option("--assets", options.assets,
+                 "Take the models from this folder (detector/, pose/, field/model, field/field.dtfw); default: "
+                 "the assets folder found beside the program or the working folder");
   app.add_option("--image", options.imageMode, "Image panel mode")->check(CLI::IsMember({"color", "depth"}));
   try {
     app.parse(argc, argv);

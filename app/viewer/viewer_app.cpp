@@ -49,7 +49,10 @@ double median(std::vector<double> v) {
 
 ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std::move(options)) {
   state_.persistSettings = persistSettings;
-  const ModelFolders folders = findModelFolders();
+  std::error_code ec;
+  if (!options_.assets.empty() && !std::filesystem::is_directory(options_.assets, ec))
+    state_.error = options_.assets + ": --assets must be a folder holding detector/, pose/ and field/";
+  const ModelFolders folders = options_.assets.empty() ? findModelFolders() : modelFoldersIn(options_.assets);
   detection_ = std::make_unique<DetectionJob>(folders);
   loadFieldWeights(state_, folders);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");

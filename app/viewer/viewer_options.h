@@ -23,6 +23,7 @@ struct ViewerOptions {
   bool offsets = false;         // the interpolation shows offset glyphs
   float sliceZ = -1.f;          // >= -0.55: the interpolation shows the SDF slice at this z
   bool bench = false;           // print frame, re-mesh and Detect timings (median) and quit
+  std::string assets;           // models from this assets folder (detector/, pose/, field/); empty: found like the demo
 };
 
 // "1280x800" -> width, height; throws std::invalid_argument otherwise.

@@ -9,6 +9,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 
 namespace dtf {
 
@@ -68,7 +69,9 @@ EvalObject parseObject(const json& o, const std::string& where, EvalFileKind kin
     throw InputError(where, "missing field \"handle_visible\" (required for ground-truth mugs: it decides symmetry)");
   }
   if (kind == EvalFileKind::Prediction) {
-    if (!o.contains("score") || !o.at("score").is_number()) throw InputError(where, "missing number field \"score\"");
+    if (!o.contains("score")) throw InputError(where, "missing number field \"score\"");
+    if (!o.at("score").is_number())
+      throw InputError(where, std::string("field \"score\" must be a number in 0..1, got a ") + o.at("score").type_name());
     obj.score = o.at("score").get<double>();
     if (!(obj.score >= 0 && obj.score <= 1)) throw InputError(where, "field \"score\" must be in 0..1");
   }
@@ -109,11 +112,7 @@ std::vector<EvalFrame> parseEvalJson(const std::string& text, const std::string&
 }
 
 std::vector<EvalFrame> readEvalFile(const std::filesystem::path& file, EvalFileKind kind) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseEvalJson(buffer.str(), file.string(), kind);
+  return parseEvalJson(readWholeFile(file), file.string(), kind);
 }
 
 std::string evalJsonString(const std::vector<EvalFrame>& frames, EvalFileKind kind) {

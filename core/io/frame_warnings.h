@@ -9,9 +9,14 @@
 
 namespace dtf {
 
-// One line each, naming the frame: intrinsics taken from a preset (no intrinsics.json); a depth
-// image with no reading at all; a meta.txt instance with no mask pixel; an instance whose mask
+// One line each, naming the frame: intrinsics taken from a preset (no intrinsics.json); a
+// greyscale colour image; depth pixels at 65535 (read as holes); a depth image with no reading at all; a meta.txt instance with no mask pixel; an instance whose mask
 // pixels all lack depth (no point to estimate its pose from). Empty when nothing is worth saying.
 std::vector<std::string> frameWarnings(const RgbdFrame& frame);
+
+// What no tool can work with: throws InputError naming the depth file when no pixel holds a
+// reading (all 0, or all 65535 before the reader turned those into holes). Detection, evaluation
+// and pose estimation call it; the viewer does not (it can still show such a frame).
+void requireDepthReadings(const RgbdFrame& frame);
 
 }  // namespace dtf

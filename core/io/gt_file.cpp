@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 
 namespace dtf {
 
@@ -80,11 +81,10 @@ std::vector<GtObject> gtObjectsFromJson(const json& j, const std::string& where)
 }
 
 std::vector<GtObject> readGtFile(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), fs::exists(file) ? "cannot be opened for reading" : "file not found");
+  const std::string text = readWholeFile(file);
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::exception& e) {
     throw InputError(file.string(), std::string("not valid JSON: ") + e.what());
   }

@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 
 namespace dtf {
 
@@ -32,11 +33,10 @@ void validateIntrinsics(const CameraIntrinsics& k, const std::string& where) {
 
 CameraIntrinsics readIntrinsicsFile(const fs::path& file) {
   const std::string where = file.string();
-  std::ifstream in(file);
-  if (!in) throw InputError(where, fs::exists(file) ? "cannot be opened for reading" : "file not found");
+  const std::string text = readWholeFile(file);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where, std::string("not valid JSON: ") + e.what());
   }

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 
 namespace dtf {
 
@@ -59,11 +60,7 @@ std::vector<MetaEntry> parseMetaText(const std::string& text, const std::string&
 }
 
 std::vector<MetaEntry> readMetaFile(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw InputError(file.string(), "file not found");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot be opened for reading");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parseMetaText(text, file.string());
+  return parseMetaText(readWholeFile(file), file.string());
 }
 
 void writeMetaFile(const std::filesystem::path& file, const std::vector<MetaEntry>& entries) {

@@ -19,8 +19,15 @@ namespace fs = std::filesystem;
 namespace {
 std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
-cv::Mat readColor(const std::string& file) {
+// A frame this small cannot hold an object (the detector asks for more: DetectorModel::detect).
+constexpr int kMinFrameSide = 8;
+
+cv::Mat readColor(const std::string& file, int* channels) {
   cv::Mat raw = readImageFile(file);
+  *channels = raw.channels();
+  if (raw.cols < kMinFrameSide || raw.rows < kMinFrameSide)
+    throw InputError(file, "image is " + sizeText(raw) + "; a frame must be at least " + std::to_string(kMinFrameSide) +
+                               "x" + std::to_string(kMinFrameSide) + " pixels");
   if (raw.depth() != CV_8U)
     throw InputError(file, "colour image must be 8-bit, got " + std::string(raw.depth() == CV_16U ? "16-bit" : "non-8-bit"));
   cv::Mat bgr;
@@ -86,16 +93,23 @@ void resolveIntrinsics(RgbdFrame& frame, const std::string& depthFile, DepthEnco
 }  // namespace
 
 RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& options) {
+  std::error_code ec;
+  if (!prefix.empty() && fs::is_directory(prefix, ec))
+    throw InputError(prefix, "is a folder; a frame is named by its prefix DIR/NNNN (for DIR/NNNN_color.png, "
+                             "DIR/NNNN_depth.png, ...)");
   RgbdFrame frame;
   frame.prefix = prefix;
   const std::string colorFile = prefix + "_color.png", depthFile = prefix + "_depth.png",
                     maskFile = prefix + "_mask.png", coordFile = prefix + "_coord.png",
                     metaFile = prefix + "_meta.txt", gtFile = prefix + "_gt.json";
 
-  frame.colorBgr = readColor(colorFile);
+  frame.colorBgr = readColor(colorFile, &frame.colorFileChannels);
   cv::Mat rawDepth = readImageFile(depthFile);
   DepthEncoding encoding = detectDepthEncoding(rawDepth, depthFile);
   frame.depthMm = decodeDepthMm(rawDepth, depthFile);
+  const cv::Mat saturated = frame.depthMm == 65535;
+  frame.saturatedDepthPixels = cv::countNonZero(saturated);
+  frame.depthMm.setTo(0, saturated);
   requireSameSize(frame.colorBgr, frame.depthMm, colorFile, depthFile);
   resolveIntrinsics(frame, depthFile, encoding);
   if (!options.annotations) return frame;
@@ -130,14 +144,24 @@ std::vector<std::string> listNocsFrames(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "not a folder");
   const std::string suffix = "_color.png";
-  std::vector<std::string> prefixes;
+  const std::string depthSuffix = "_depth.png";
+  auto endsWith = [](const std::string& name, const std::string& end) {
+    return name.size() > end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
+  };
+  std::vector<std::string> prefixes, depthPrefixes;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     std::string name = entry.path().filename().string();
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      prefixes.push_back((dir / name.substr(0, name.size() - suffix.size())).string());
+    if (endsWith(name, suffix)) prefixes.push_back((dir / name.substr(0, name.size() - suffix.size())).string());
+    if (endsWith(name, depthSuffix))
+      depthPrefixes.push_back((dir / name.substr(0, name.size() - depthSuffix.size())).string());
   }
   if (ec) throw InputError(dir.string(), "cannot list the folder: " + ec.message());
   std::sort(prefixes.begin(), prefixes.end());
+  // A frame whose colour image is missing would otherwise drop out of a data set without a word.
+  for (const std::string& p : depthPrefixes)
+    if (!std::binary_search(prefixes.begin(), prefixes.end(), p))
+      throw InputError(p + "_color.png", "file not found (" + fs::path(p).filename().string() +
+                                             "_depth.png is there: a frame without its colour image)");
   return prefixes;
 }
 

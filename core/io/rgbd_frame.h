@@ -25,6 +25,12 @@ struct RgbdFrame {
   // Instance ids of `meta` with no pixel in the mask (fully occluded or out of view): allowed, as
   // in the NOCS data, but a tool may want to say so.
   std::vector<int> instancesWithoutPixels;
+  // Channels of the colour file as stored (1 = greyscale, copied to the 3 channels): legal, but
+  // the detector was trained on colour, so a tool says so.
+  int colorFileChannels = 3;
+  // Depth pixels that held 65535, the 16-bit maximum: sensors write it for "no reading" (or out of
+  // range), never as a real distance of 65.5 m, so the reader stores 0 there like any hole.
+  int saturatedDepthPixels = 0;
 
   const MetaEntry* metaFor(int instanceId) const {
     for (const MetaEntry& e : meta)

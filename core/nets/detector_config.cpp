@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 
 namespace dtf::nets {
 namespace {
@@ -84,14 +85,7 @@ nlohmann::json detectorConfigToJson(const DetectorConfig& c) {
 }
 
 DetectorConfig readDetectorConfig(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open the detector config");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = readJsonFile(file);
   return detectorConfigFromJson(j, file.string());
 }
 

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/eval/voc_average_precision.h"
+#include "core/io/frame_warnings.h"
 #include "core/io/nocs_frame_reader.h"
 
 namespace dtf::nets {
@@ -51,8 +52,9 @@ DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem:
   double totalMs = 0, networkMs = 0;
   for (size_t f = 0; f < prefixes.size(); ++f) {
     RgbdFrame frame = readNocsFrame(prefixes[f]);
+    requireDepthReadings(frame);
     DetectionTiming timing;
-    auto dets = model.detect(frame.colorBgr, frame.depthMm, &timing);
+    auto dets = model.detect(frame, &timing);
     totalMs += timing.networkMs + timing.decodeMs;
     networkMs += timing.networkMs;
     for (const MetaEntry& e : frame.meta)

@@ -73,6 +73,17 @@ void DetectorModel::save(const std::filesystem::path& dir) {
   saveDetectorWeights(net, dir / kWeightsName);
 }
 
+std::vector<Detection> DetectorModel::detect(const RgbdFrame& frame, DetectionTiming* timing) {
+  const int minWidth = std::max(1, config.inputWidth / 4), minHeight = std::max(1, config.inputHeight / 4);
+  if (frame.colorBgr.cols < minWidth || frame.colorBgr.rows < minHeight)
+    throw InputError(frame.prefix + "_color.png",
+                     "image is " + std::to_string(frame.colorBgr.cols) + "x" + std::to_string(frame.colorBgr.rows) +
+                         "; the detector needs at least " + std::to_string(minWidth) + "x" + std::to_string(minHeight) +
+                         " pixels (a quarter of its " + std::to_string(config.inputWidth) + "x" +
+                         std::to_string(config.inputHeight) + " input)");
+  return detect(frame.colorBgr, frame.depthMm, timing);
+}
+
 std::vector<Detection> DetectorModel::detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing) {
   if (colorBgr.type() != CV_8UC3 || depthMm.type() != CV_16UC1 || colorBgr.size() != depthMm.size())
     throw std::invalid_argument("detect: colour must be 8-bit BGR and depth 16-bit millimetres of the same size");

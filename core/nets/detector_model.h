@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/common/category.h"
+#include "core/io/rgbd_frame.h"
 #include "core/nets/detector_config.h"
 #include "core/nets/detector_network.h"
 
@@ -41,6 +42,10 @@ class DetectorModel {
 
   // colorBgr CV_8UC3 and depthMm CV_16UC1 of the same size, any size (resized to the input).
   std::vector<Detection> detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing = nullptr);
+  // The same on a frame read from disk, after checking that it is not far smaller than the
+  // network's input (below a quarter of it a few pixels would be upsampled into confident
+  // nonsense): throws InputError naming the colour file then.
+  std::vector<Detection> detect(const RgbdFrame& frame, DetectionTiming* timing = nullptr);
 
   DetectorConfig config;
   DetectorNet net{nullptr};

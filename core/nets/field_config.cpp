@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 
 namespace dtf::nets {
 namespace {
@@ -93,14 +94,7 @@ nlohmann::json fieldConfigToJson(const FieldConfig& config) {
 }
 
 FieldConfig loadFieldConfig(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open field config");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = readJsonFile(file);
   return fieldConfigFromJson(j, file.string());
 }
 

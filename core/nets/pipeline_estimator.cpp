@@ -113,7 +113,7 @@ PipelineResult runPipeline(DetectorModel& detector, PoseNetwork& pose, FieldMode
                            const PipelineOptions& options) {
   checkFrameForPose(frame);
   DetectionTiming dt;
-  std::vector<Detection> dets = detector.detect(frame.colorBgr, frame.depthMm, &dt);
+  std::vector<Detection> dets = detector.detect(frame, &dt);
   PipelineResult res = estimateObjects(pose, field, frame, dets, options);
   res.timing.detectorMs = dt.networkMs;
   res.timing.peaksMs = dt.decodeMs;

@@ -4,6 +4,7 @@
 
 #include "core/common/error.h"
 #include "core/geometry/depth_back_projection.h"
+#include "core/io/frame_warnings.h"
 
 namespace dtf::nets {
 
@@ -21,8 +22,7 @@ void checkFrameForPose(const RgbdFrame& frame) {
   if (!frame.mask.empty() && frame.mask.size() != frame.depthMm.size())
     throw InputError(frame.prefix + "_mask.png", "mask is " + sizeText(frame.mask) + " but the depth image is " +
                                                      sizeText(frame.depthMm));
-  if (cv::countNonZero(frame.depthMm) == 0)
-    throw InputError(depthFile, "depth is 0 (no reading) at every pixel: no object can be located");
+  requireDepthReadings(frame);
 }
 
 std::vector<Eigen::Vector3f> maskedPoints(const RgbdFrame& frame, const cv::Mat& mask) {

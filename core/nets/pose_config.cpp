@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 
 namespace dtf::nets {
 
@@ -137,14 +138,7 @@ PoseConfig poseConfigFromJson(const json& j, const std::string& where) {
 }
 
 PoseConfig readPoseConfig(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open the pose config");
-  json j;
-  try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw InputError(file.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const json j = readJsonFile(file);
   return poseConfigFromJson(j, file.string());
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/nets/field_model_io.h"
 
 namespace dtf::nets {
@@ -27,14 +28,9 @@ void savePoseModel(PoseNetwork& net, const std::filesystem::path& dir, const nlo
 
 PoseNetwork loadPoseModel(const std::filesystem::path& dir, torch::Device device) {
   const std::filesystem::path manifest = dir / "pose_manifest.json";
-  std::ifstream in(manifest);
-  if (!in) throw InputError(manifest.string(), "missing: not a pose model folder (train one with `dtf train pose`)");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(manifest.string(), std::string("not valid JSON: ") + e.what());
-  }
+  if (!std::filesystem::exists(manifest))
+    throw InputError(manifest.string(), "missing: not a pose model folder (train one with `dtf train pose`)");
+  const nlohmann::json j = readJsonFile(manifest);
   if (j.value("format", "") != "dtf-pose-1") throw InputError(manifest.string(), "format is not dtf-pose-1");
   PoseConfig config = poseConfigFromJson(j.at("config"), manifest.string() + " config");
   PoseNetwork net(config, j.value("template_code_dim", 0), j.value("deformation_code_dim", 0));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <filesystem>
 
 #include "core/common/error.h"
 #include "core/eval/eval_file.h"
@@ -61,6 +62,8 @@ TEST(EvalFile, RefusesMalformedInputNamingFileFrameObject) {
   expectNamed(refusal(file(R"({"category": "can", "R": [1,0,0,0,1,0,0,0], "t": [0,0,1], "size": [1,1,1], "score": 1})")), "\"R\"");
   expectNamed(refusal(file(R"({"category": "can", "R": [1,0,0,0,1,0,0,0,1], "t": [0,0,1], "size": [1,1,1]})")), "score");
   expectNamed(refusal(file(R"({"category": "can", "R": [1,0,0,0,1,0,0,0,1], "t": [0,0,1], "size": [1,1,1], "score": 1.5})")), "score");
+  expectNamed(refusal(file(R"({"category": "can", "R": [1,0,0,0,1,0,0,0,1], "t": [0,0,1], "size": [1,1,1], "score": "high"})")),
+              "\"score\" must be a number in 0..1, got a string");
   // Ground-truth mugs must say whether the handle is visible; predictions need no score there.
   expectNamed(refusal(file(R"({"category": "mug", "R": [1,0,0,0,1,0,0,0,1], "t": [0,0,1], "size": [1,1,1]})"), EvalFileKind::GroundTruth), "handle_visible");
   EXPECT_EQ(refusal(file(R"({"category": "can", "R": [1,0,0,0,1,0,0,0,1], "t": [0,0,1], "size": [1,1,1]})"), EvalFileKind::GroundTruth), "");
@@ -78,6 +81,16 @@ TEST(EvalFile, MissingFileIsNamed) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/gt.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("file not found"), std::string::npos) << e.what();
+  }
+  // A folder opens as a stream on Linux and reads as nothing: it must be named as a folder, not
+  // reported as JSON that ends early.
+  const auto folder = std::filesystem::temp_directory_path();
+  try {
+    readEvalFile(folder, EvalFileKind::Prediction);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/common/error.h"
 #include "core/io/coord_map.h"
@@ -29,7 +30,8 @@ RgbdFrame syntheticFrame(int width = 640, int height = 480) {
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u) {
       f.colorBgr.at<cv::Vec3b>(v, u) = cv::Vec3b(u % 256, v % 256, (u + v) % 256);
-      f.depthMm.at<uint16_t>(v, u) = static_cast<uint16_t>((u * 97 + v * 131) % 65536);  // spans both bytes
+      // Spans both bytes; 65535 itself is read as a hole (the saturation test below).
+      f.depthMm.at<uint16_t>(v, u) = static_cast<uint16_t>((u * 97 + v * 131) % 65535);
       int id = (u < width / 4) ? 1 : (v > height / 2 ? 2 : 255);
       f.mask.at<uint8_t>(v, u) = static_cast<uint8_t>(id);
       if (id != 255) f.coord.at<cv::Vec3f>(v, u) = cv::Vec3f((u % 256) / 255.f - 0.5f, (v % 256) / 255.f - 0.5f, 0.5f - (id * 40) / 255.f);
@@ -359,4 +361,54 @@ TEST(IoNocsFrame, ReadOnlyFolderIsAClearError) {
   fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
   EXPECT_INPUT_ERROR(writeNocsFrame(prefixIn(d), syntheticFrame(8, 8)), "0000_color.png", "not writable");
   fs::permissions(d, fs::perms::owner_all);
+}
+
+TEST(IoNocsFrame, SaturatedDepthIsAHoleAndGreyColourIsSaid) {
+  fs::path d = freshTestDir();
+  RgbdFrame f = syntheticFrame(64, 48);
+  writeIntrinsicsFile(d / "intrinsics.json", {50, 50, 32, 24, 64, 48});
+  f.depthMm.setTo(1000);
+  f.depthMm(cv::Rect(0, 0, 8, 6)).setTo(65535);  // 48 of 3072 pixels
+  writeNocsFrame(prefixIn(d), f);
+  cv::Mat grey;
+  cv::cvtColor(f.colorBgr, grey, cv::COLOR_BGR2GRAY);
+  writePngAtomically(prefixIn(d) + "_color.png", grey);
+  const RgbdFrame r = readNocsFrame(prefixIn(d));
+  EXPECT_EQ(r.saturatedDepthPixels, 48);
+  EXPECT_EQ(r.depthMm.at<uint16_t>(0, 0), 0);
+  EXPECT_EQ(r.depthMm.at<uint16_t>(10, 10), 1000);
+  EXPECT_EQ(r.colorFileChannels, 1);
+  EXPECT_EQ(r.colorBgr.type(), CV_8UC3);
+  std::string all;
+  for (const std::string& w : frameWarnings(r)) all += w + "\n";
+  EXPECT_NE(all.find("greyscale"), std::string::npos) << all;
+  EXPECT_NE(all.find("48 depth pixel(s) (1.6%) hold 65535"), std::string::npos) << all;
+  EXPECT_NO_THROW(requireDepthReadings(r));
+  // Every pixel saturated: no tool can locate anything, and the message says why.
+  f.depthMm.setTo(65535);
+  writeNocsFrame(prefixIn(d), f);
+  EXPECT_INPUT_ERROR(requireDepthReadings(readNocsFrame(prefixIn(d))), "_depth.png", "65535");
+  f.depthMm.setTo(0);
+  writeNocsFrame(prefixIn(d), f);
+  EXPECT_INPUT_ERROR(requireDepthReadings(readNocsFrame(prefixIn(d))), "_depth.png", "0 (no reading) at every pixel");
+}
+
+TEST(IoNocsFrame, DegenerateFramesFoldersAndOrphanDepthAreRefused) {
+  fs::path d = freshTestDir();
+  RgbdFrame f = syntheticFrame(64, 48);
+  writeIntrinsicsFile(d / "intrinsics.json", {50, 50, 32, 24, 64, 48});
+  writeNocsFrame(prefixIn(d), f);
+  // A folder given where a frame prefix is expected.
+  EXPECT_INPUT_ERROR(readNocsFrame(d.string()), d.string(), "is a folder; a frame is named by its prefix");
+  // A 1x1 frame.
+  const fs::path tiny = d / "tiny";
+  fs::create_directories(tiny);
+  writeIntrinsicsFile(tiny / "intrinsics.json", {1, 1, 0, 0, 1, 1});
+  writePngAtomically((tiny / "0000").string() + "_color.png", cv::Mat(1, 1, CV_8UC3, cv::Scalar(1, 2, 3)));
+  writePngAtomically((tiny / "0000").string() + "_depth.png", cv::Mat(1, 1, CV_16UC1, cv::Scalar(900)));
+  EXPECT_INPUT_ERROR(readNocsFrame((tiny / "0000").string(), FrameReadOptions{false}), "0000_color.png",
+                     "image is 1x1; a frame must be at least 8x8");
+  // A frame whose colour image is missing does not silently drop out of a listing.
+  fs::copy_file(prefixIn(d) + "_depth.png", (d / "0005_depth.png"));
+  EXPECT_INPUT_ERROR(listNocsFrames(d), "0005_color.png", "0005_depth.png is there");
 }

@@ -81,6 +81,22 @@ TEST_F(FieldModelIoTest, UnknownCategory) {
   expectErrorNaming("manifest.json");
 }
 
+// The manifest's codes are read without libtorch (viewer, scripts): they must be the weights' codes.
+TEST_F(FieldModelIoTest, ManifestCodesThatAreNotTheWeightsCodes) {
+  rewriteManifest([](nlohmann::json& m) { m["category_codes"]["mug"][0] = m["category_codes"]["mug"][0].get<double>() + 0.5; });
+  expectErrorNaming("category_codes.mug differs from the code stored in the weights");
+}
+
+TEST_F(FieldModelIoTest, ManifestWithoutACategoryCode) {
+  rewriteManifest([](nlohmann::json& m) { m["category_codes"].erase("mug"); });
+  expectErrorNaming("category_codes has no entry for mug");
+}
+
+TEST_F(FieldModelIoTest, ManifestInstanceCodeOfTheWrongLength) {
+  rewriteManifest([](nlohmann::json& m) { m["instances"][1]["v"].erase(0); });
+  expectErrorNaming("manifest.json");
+}
+
 TEST_F(FieldModelIoTest, BadConfigValue) {
   rewriteManifest([](nlohmann::json& m) { m["config"]["template_depth"] = "five"; });
   expectErrorNaming("manifest.json");

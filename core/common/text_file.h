@@ -1,0 +1,15 @@
+// Reading a whole (small) input file: JSON configs, manifests, meta.txt, results. One place that
+// tells the user what is wrong with the path itself before any parser sees the bytes, because an
+// std::ifstream opened on a folder "succeeds" on Linux and then reads nothing, which parsers report
+// as a baffling "unexpected end of input".
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace dtf {
+
+// The file's bytes. Throws InputError(file, ...) when it does not exist, is a folder (or another
+// non-regular file such as a FIFO, which could block), or cannot be read.
+std::string readWholeFile(const std::filesystem::path& file);
+
+}  // namespace dtf
