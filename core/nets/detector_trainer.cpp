@@ -186,6 +186,7 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
       writeDetectorLog(logFile, report.log);
     }
     if (options.onStep) options.onStep(done, config.steps, latest);
+    if (options.stopAfterStep > 0 && done >= options.stopAfterStep) break;
   }
   report.steps = config.steps;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

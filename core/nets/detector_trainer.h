@@ -26,6 +26,9 @@ struct DetectorTrainingOptions {
   torch::Device device = torch::kCPU;
   std::filesystem::path checkpointDir;  // empty: no checkpoints
   bool resume = false;
+  // > 0: stop after this step's checkpoint, as a killed run would (tests of resuming; a multiple
+  // of the config's checkpointEvery).
+  int stopAfterStep = 0;
   std::function<void(int step, int steps, const DetectorLogRow& latest)> onStep;  // after every step
 };
 

@@ -44,9 +44,11 @@ class StageRunner {
               FieldTrainingReport& report)
       : model_(model), net_(*model.net), cfg_(model.net->config), sampler_(sampler), options_(options), report_(report) {}
 
+  bool stopped() const { return stopped_; }
+
   void run(int stage, int startStep) {
     const int steps = stage == 1 ? cfg_.stage1Steps : cfg_.stage2Steps;
-    if (startStep >= steps) return;
+    if (stopped_ || startStep >= steps) return;
     auto optimizer = makeOptimizer(stage);
     Checkpoint ck{options_.checkpointDir};
     if (startStep > 0) {
@@ -72,6 +74,10 @@ class StageRunner {
     for (int step = startStep + 1; step <= steps; ++step) {
       for (size_t g = 0; g < baseLr.size(); ++g)
         static_cast<torch::optim::AdamOptions&>(optimizer->param_groups()[g].options()).lr(baseLr[g] * lrFactor(step - 1, steps));
+      // Every random draw of a step (batch, smoothness directions) seeded by the step, so that a
+      // resumed run trains exactly as the uninterrupted one would have.
+      torch::manual_seed(static_cast<uint64_t>(cfg_.seed) * 1000003u + static_cast<uint64_t>(stage) * 100003u +
+                         static_cast<uint64_t>(step));
       FieldBatch batch = sampler_.sample(cfg_.instancesPerStep, cfg_.pointsPerInstance, cfg_.surfaceFraction);
       optimizer->zero_grad();
       torch::Tensor sdfLoss, loss;
@@ -118,6 +124,10 @@ class StageRunner {
       if (options_.onStep) options_.onStep({stage, step, steps, l, report_.pointsPerSecond[stage - 1]});
       if (!options_.checkpointDir.empty() && cfg_.checkpointEvery > 0 && step % cfg_.checkpointEvery == 0 && step < steps)
         writeCheckpoint(stage, step, *optimizer);
+      if (stage == options_.stopAfterStage && step == options_.stopAfterStep) {
+        stopped_ = true;
+        return;
+      }
     }
     if (stage == 1) net_.updateCategoryCodes(model_.categoryIndices());
     if (!options_.checkpointDir.empty()) writeCheckpoint(stage, steps, *optimizer);
@@ -175,6 +185,7 @@ class StageRunner {
   const FieldBatchSampler& sampler_;
   const FieldTrainingOptions& options_;
   FieldTrainingReport& report_;
+  bool stopped_ = false;
 };
 
 }  // namespace
@@ -237,6 +248,7 @@ FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>&
   StageRunner runner(model, sampler, options, report);
   if (startStage == 1) runner.run(1, startStep);
   runner.run(2, startStage == 2 ? startStep : 0);
+  report.stopped = runner.stopped();
   for (auto& p : model.net->parameters()) p.set_requires_grad(false);
   model.net->eval();
   return report;

@@ -38,6 +38,9 @@ struct FieldTrainingOptions {
   torch::Device device = torch::kCPU;
   std::filesystem::path checkpointDir;  // empty: no checkpoints
   bool resume = false;                  // continue from checkpointDir's checkpoint when there is one
+  // > 0: stop after this stage's step stopAfterStep once its checkpoint is written, as a killed
+  // run would (tests of resuming; stopAfterStep a multiple of the config's checkpoint_every).
+  int stopAfterStage = 0, stopAfterStep = 0;
   std::function<void(const TrainingStatus&)> onStep;  // after every step (progress bars)
 };
 
@@ -46,6 +49,7 @@ struct FieldTrainingReport {
   double stageSeconds[2] = {0, 0};
   double pointsPerSecond[2] = {0, 0};
   int resumedStage = 0, resumedStep = 0;  // 0 when it started fresh
+  bool stopped = false;                   // ended early at FieldTrainingOptions::stopAfterStep
   nlohmann::json toJson() const;  // timings and throughput (for the model manifest)
 };
 

@@ -69,6 +69,46 @@ TEST(DetectorTraining, ResumesFromItsCheckpoint) {
   std::filesystem::remove_all(dir);
 }
 
+// A run killed after its step-4 checkpoint and resumed ends with the very weights and losses of
+// the run that was never interrupted (one thread, same seed).
+TEST(DetectorTraining, ResumedRunEqualsTheUninterruptedOne) {
+  configureTorchThreads(1);
+  DetectorConfig c = tinyDetectorConfig();
+  c.steps = 8;
+  c.checkpointEvery = 2;
+  c.logEvery = 1;
+  auto frames = oneToyFrame(c);
+  const auto whole = std::filesystem::temp_directory_path() / "dtf_detector_resume_whole";
+  const auto parts = std::filesystem::temp_directory_path() / "dtf_detector_resume_parts";
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(parts);
+  DetectorTrainingOptions options;
+  options.checkpointDir = whole;
+  torch::manual_seed(0);
+  DetectorNet a(c);
+  const auto wholeReport = trainDetector(a, frames, c, options);
+  options.checkpointDir = parts;
+  options.stopAfterStep = 4;
+  torch::manual_seed(0);
+  DetectorNet b(c);
+  trainDetector(b, frames, c, options);
+  options.stopAfterStep = 0;
+  options.resume = true;
+  torch::manual_seed(1);  // the resumed run's fresh network is overwritten by the checkpoint
+  DetectorNet resumed(c);
+  const auto resumedReport = trainDetector(resumed, frames, c, options);
+  EXPECT_EQ(resumedReport.resumedFrom, 4);
+  const auto pa = a->named_parameters(), pb = resumed->named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& item : pa) EXPECT_TRUE(torch::equal(item.value(), *pb.find(item.key()))) << item.key();
+  ASSERT_EQ(wholeReport.log.size(), resumedReport.log.size());
+  for (size_t i = 0; i < wholeReport.log.size(); ++i)
+    EXPECT_NEAR(wholeReport.log[i].total, resumedReport.log[i].total, 1e-6 * std::abs(wholeReport.log[i].total))
+        << "log row " << i << " (rows before the stop are read back from the CSV)";
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(parts);
+}
+
 TEST(DetectorTraining, AFrameWithNoObjectsYieldsNone) {
   configureTorchThreads(1);
   torch::manual_seed(0);

@@ -25,6 +25,23 @@ std::filesystem::path tempDir(const std::string& name) {
   return d;
 }
 
+// Every parameter and buffer of two modules bit-equal (the same training, not just a similar one).
+void expectSameState(torch::nn::Module& a, torch::nn::Module& b) {
+  const auto pa = a.named_parameters(), pb = b.named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& item : pa) {
+    const torch::Tensor* other = pb.find(item.key());
+    ASSERT_NE(other, nullptr) << item.key();
+    EXPECT_TRUE(torch::equal(item.value(), *other)) << item.key() << " differs after resuming";
+  }
+  const auto ba = a.named_buffers(), bb = b.named_buffers();
+  for (const auto& item : ba) {
+    const torch::Tensor* other = bb.find(item.key());
+    ASSERT_NE(other, nullptr) << item.key();
+    EXPECT_TRUE(torch::equal(item.value(), *other)) << item.key() << " differs after resuming";
+  }
+}
+
 class FieldTrainingTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -142,6 +159,50 @@ TEST_F(FieldTrainingTest, TrainingResumesFromItsCheckpoint) {
   EXPECT_EQ(r.log.front().step, 10);
   EXPECT_EQ(r.log.back().step, 80);
   std::filesystem::remove_all(dir);
+}
+
+// Killed in stage 1, resumed, killed in stage 2, resumed: the same weights, codes and losses as the
+// run that was never interrupted (one thread, same seed), because every step's draws are seeded by
+// the step and Adam's state is in the checkpoint.
+TEST_F(FieldTrainingTest, ResumedRunEqualsTheUninterruptedOne) {
+  FieldConfig cfg = model_->net->config;
+  cfg.stage1Steps = 30;
+  cfg.stage2Steps = 30;
+  cfg.checkpointEvery = 10;
+  cfg.logEvery = 5;
+  FieldModel whole = makeFieldModel(cfg, *shapes_);
+  FieldTrainingOptions options;
+  options.checkpointDir = tempDir("whole");
+  const FieldTrainingReport wholeReport = trainField(whole, *shapes_, options);
+
+  options.checkpointDir = tempDir("parts");
+  options.stopAfterStage = 1;
+  options.stopAfterStep = 10;
+  FieldModel first = makeFieldModel(cfg, *shapes_);
+  EXPECT_TRUE(trainField(first, *shapes_, options).stopped);
+  options.resume = true;
+  options.stopAfterStage = 2;
+  options.stopAfterStep = 20;
+  FieldModel second = makeFieldModel(cfg, *shapes_);
+  const FieldTrainingReport secondReport = trainField(second, *shapes_, options);
+  EXPECT_TRUE(secondReport.stopped);
+  EXPECT_EQ(secondReport.resumedStage, 1);
+  EXPECT_EQ(secondReport.resumedStep, 10);
+  options.stopAfterStage = 0;
+  FieldModel last = makeFieldModel(cfg, *shapes_);
+  const FieldTrainingReport lastReport = trainField(last, *shapes_, options);
+  EXPECT_FALSE(lastReport.stopped);
+  EXPECT_EQ(lastReport.resumedStage, 2);
+  EXPECT_EQ(lastReport.resumedStep, 20);
+
+  expectSameState(*whole.net, *last.net);
+  ASSERT_EQ(wholeReport.log.size(), lastReport.log.size());
+  for (size_t i = 0; i < wholeReport.log.size(); ++i) {
+    EXPECT_EQ(wholeReport.log[i].step, lastReport.log[i].step);
+    EXPECT_EQ(wholeReport.log[i].loss, lastReport.log[i].loss) << "log row " << i;
+  }
+  std::filesystem::remove_all(tempDir("whole"));
+  std::filesystem::remove_all(tempDir("parts"));
 }
 
 }  // namespace
