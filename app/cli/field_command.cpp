@@ -19,6 +19,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json_file.h"
+#include "core/field/dense_layer.h"
 #include "core/field/field_mesh.h"
 #include "core/field/field_weights.h"
 #include "core/io/gltf_export.h"
@@ -209,25 +210,36 @@ void runBenchMesh(const FieldArgs& a) {
   const int threads = a.threads > 0 ? a.threads : 1;
   std::cout << "mesh extraction of " << model.names[static_cast<size_t>(instance)] << " (full field T(p + o, g) + ds), "
             << threads << " thread(s), median of " << std::max(1, a.repeats) << "\n";
-  std::cout << "evaluator  res   mode    ms       evaluations  triangles\n";
+  // Every evaluator in one run: libtorch, and core/field's with each dense-layer kernel this CPU
+  // has (dense_layer.h), so the speed-ups are measured on the same machine state.
+  std::vector<field::DenseLayerKernel> kernels;
+  for (auto k : {field::DenseLayerKernel::Portable, field::DenseLayerKernel::Avx2Fma, field::DenseLayerKernel::Avx512}) {
+    field::limitDenseLayerKernel(k);
+    if (field::activeDenseLayerKernel() == k) kernels.push_back(k);
+  }
+  std::cout << "evaluator        res   mode    ms       evaluations  triangles\n";
   for (int res : {32, 64, 128})
     for (bool sparse : {false, true})
-      for (bool torchPath : {true, false}) {
+      for (int evaluator = -1; evaluator < static_cast<int>(kernels.size()); ++evaluator) {
+        if (evaluator >= 0) field::limitDenseLayerKernel(kernels[static_cast<size_t>(evaluator)]);
         std::vector<double> ms;
         MarchingCubesStats stats;
         size_t tris = 0;
         for (int r = 0; r < std::max(1, a.repeats); ++r) {
           stats = {};
           auto t0 = std::chrono::steady_clock::now();
-          TriangleMesh m = torchPath ? nets::extractFieldMesh(model, code, {res, sparse, 1.5f}, device, &stats)
-                                     : field::extractShapeMesh(plain, {res, sparse, 1.5f, threads, false}, &stats);
+          TriangleMesh m = evaluator < 0 ? nets::extractFieldMesh(model, code, {res, sparse, 1.5f}, device, &stats)
+                                         : field::extractShapeMesh(plain, {res, sparse, 1.5f, threads, false}, &stats);
           ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
           tris = m.triangles.size();
         }
-        std::cout << (torchPath ? "libtorch " : "eigen    ") << "  " << std::setw(4) << res << "  " << (sparse ? "sparse" : "dense ")
-                  << "  " << std::setw(8) << std::fixed << std::setprecision(1) << median(ms) << "  " << std::setw(11)
-                  << stats.fieldEvaluations << "  " << tris << "\n";
+        const std::string name =
+            evaluator < 0 ? "libtorch" : std::string("plain-") + field::denseLayerKernelName(kernels[static_cast<size_t>(evaluator)]);
+        std::cout << std::left << std::setw(15) << name << std::right << "  " << std::setw(4) << res << "  "
+                  << (sparse ? "sparse" : "dense ") << "  " << std::setw(8) << std::fixed << std::setprecision(1)
+                  << median(ms) << "  " << std::setw(11) << stats.fieldEvaluations << "  " << tris << "\n";
       }
+  field::limitDenseLayerKernel(field::DenseLayerKernel::Avx512);
 }
 
 cv::Mat labelled(cv::Mat img, const std::string& text) {

@@ -7,13 +7,10 @@
 namespace dtf::field {
 namespace {
 
-constexpr long kBlock = 512;  // points per matrix product: big enough for GEMM, small enough for cache
+constexpr size_t kBlock = 512;  // points per layer pass: the activations (~100 x 512 floats) stay in L2
+constexpr size_t kLanes = 32;   // dense_layer.h's column multiple
 
-Eigen::Matrix3Xf toMatrix(const std::vector<Eigen::Vector3f>& points, size_t begin, size_t end) {
-  Eigen::Matrix3Xf m(3, static_cast<long>(end - begin));
-  for (size_t i = begin; i < end; ++i) m.col(static_cast<long>(i - begin)) = points[i];
-  return m;
-}
+size_t padded(size_t n) { return (n + kLanes - 1) / kLanes * kLanes; }
 
 }  // namespace
 
@@ -24,35 +21,41 @@ PreparedMlp::PreparedMlp(const MlpWeights& mlp, const std::vector<float>& code) 
   for (size_t i = 0; i < n; ++i) {
     const RowMatrix& w = mlp.weights[i];
     const bool last = i + 1 == n;
-    const bool takesInput = i == 0 || (!last && static_cast<int>(i) == mlp.skipLayer);
     Layer layer;
-    layer.relu = !last;
+    layer.takesPoint = i == 0 || (!last && static_cast<int>(i) == mlp.skipLayer);
     const long hidden = i == 0 ? 0 : previous;
-    if (hidden > 0) layer.hiddenWeights = w.leftCols(hidden);
-    layer.bias = mlp.biases[i];
-    if (takesInput) {
-      layer.pointWeights = w.middleCols(hidden, 3);
-      layer.bias += w.middleCols(hidden + 3, mlp.codeDim) * c;
-    }
+    const long inputs = hidden + (layer.takesPoint ? 3 : 0);
+    layer.shape = {static_cast<int>(w.rows()), static_cast<int>(inputs), !last};
+    const RowMatrix used = w.leftCols(inputs);  // [hidden | point]: the activation rows' order
+    layer.weights.assign(used.data(), used.data() + used.size());
+    Eigen::VectorXf bias = mlp.biases[i];
+    if (layer.takesPoint) bias += w.middleCols(hidden + 3, mlp.codeDim) * c;
+    layer.bias.assign(bias.data(), bias.data() + bias.size());
+    widestInput_ = std::max(widestInput_, static_cast<size_t>(std::max<long>(inputs, w.rows())));
     previous = w.rows();
     layers_.push_back(std::move(layer));
   }
 }
 
-Eigen::MatrixXf PreparedMlp::forward(const Eigen::Matrix3Xf& points) const {
-  Eigen::MatrixXf h, next;
-  for (const Layer& layer : layers_) {
-    if (layer.hiddenWeights.size() > 0) {
-      next.noalias() = layer.hiddenWeights * h;
-      if (layer.pointWeights.size() > 0) next.noalias() += layer.pointWeights * points;
-    } else {
-      next.noalias() = layer.pointWeights * points;
+const float* PreparedMlp::forward(const float* points, size_t columns, MlpScratch& scratch) const {
+  const size_t size = (widestInput_ + 3) * columns;
+  if (scratch.a.size() < size) scratch.a.resize(size);
+  if (scratch.b.size() < size) scratch.b.resize(size);
+  float* in = scratch.a.data();
+  float* out = scratch.b.data();
+  const float* x = points;
+  for (size_t i = 0; i < layers_.size(); ++i) {
+    const Layer& layer = layers_[i];
+    if (i > 0 && layer.takesPoint) {
+      // The skip layer reads [h, p]: the point rows go right below the hidden ones.
+      const size_t hidden = static_cast<size_t>(layer.shape.inputs - 3);
+      std::copy(points, points + 3 * columns, in + hidden * columns);
     }
-    next.colwise() += layer.bias;
-    if (layer.relu) next = next.cwiseMax(0.f);
-    std::swap(h, next);
+    denseLayer(layer.shape, layer.weights.data(), layer.bias.data(), x, out, columns);
+    std::swap(in, out);
+    x = in;
   }
-  return h;
+  return x;
 }
 
 FieldEvaluator::FieldEvaluator(const FieldWeights& weights, const ShapeCode& code) : code_(code) {
@@ -66,37 +69,44 @@ FieldEvaluator::FieldEvaluator(const FieldWeights& weights, const ShapeCode& cod
   if (code.deformed) deform_ = PreparedMlp(weights.deformNet, code.deformCode);
 }
 
-void FieldEvaluator::evaluateBlock(const Eigen::Matrix3Xf& p, float* sdf, Eigen::Matrix3Xf* offsets) const {
+void FieldEvaluator::evaluateBlock(const std::vector<Eigen::Vector3f>& points, size_t begin, size_t end, float* sdf,
+                                   Eigen::Vector3f* offsets, MlpScratch& scratch, std::vector<float>& block) const {
+  const size_t n = end - begin, columns = padded(n);
+  block.assign(3 * columns, 0.f);  // padding columns are evaluated at the origin and ignored
+  for (size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) block[a * columns + i] = points[begin + i][a];
   if (!code_.deformed) {
-    const Eigen::MatrixXf s = template_.forward(p);
-    std::copy(s.data(), s.data() + s.size(), sdf);
-    if (offsets) offsets->setZero(3, p.cols());
+    const float* s = template_.forward(block.data(), columns, scratch);
+    std::copy(s, s + n, sdf);
+    if (offsets) std::fill(offsets, offsets + n, Eigen::Vector3f::Zero());
     return;
   }
-  const Eigen::MatrixXf d = deform_.forward(p);  // 4 x N: o, ds
-  const Eigen::Matrix3Xf q = p + d.topRows(3);
-  const Eigen::MatrixXf s = template_.forward(q);
-  for (long i = 0; i < p.cols(); ++i) sdf[i] = s(0, i) + d(3, i);
-  if (offsets) *offsets = d.topRows(3);
+  const float* d = deform_.forward(block.data(), columns, scratch);  // rows o_x, o_y, o_z, ds
+  std::vector<float> correction(d + 3 * columns, d + 3 * columns + n);
+  if (offsets)
+    for (size_t i = 0; i < n; ++i) offsets[i] = {d[i], d[columns + i], d[2 * columns + i]};
+  for (size_t a = 0; a < 3 * columns; ++a) block[a] += d[a];  // q = p + o
+  const float* s = template_.forward(block.data(), columns, scratch);
+  for (size_t i = 0; i < n; ++i) sdf[i] = s[i] + correction[i];
 }
 
 void FieldEvaluator::sdf(const std::vector<Eigen::Vector3f>& points, std::vector<float>& out) const {
   out.resize(points.size());
-  for (size_t begin = 0; begin < points.size(); begin += kBlock) {
-    const size_t end = std::min(points.size(), begin + kBlock);
-    evaluateBlock(toMatrix(points, begin, end), out.data() + begin, nullptr);
-  }
+  MlpScratch scratch;
+  std::vector<float> block;
+  for (size_t begin = 0; begin < points.size(); begin += kBlock)
+    evaluateBlock(points, begin, std::min(points.size(), begin + kBlock), out.data() + begin, nullptr, scratch, block);
 }
 
 std::vector<Eigen::Vector3f> FieldEvaluator::templateCoordinates(const std::vector<Eigen::Vector3f>& points) const {
   std::vector<Eigen::Vector3f> out(points.size());
   std::vector<float> sdf(kBlock);
-  Eigen::Matrix3Xf offsets;
+  MlpScratch scratch;
+  std::vector<float> block;
   for (size_t begin = 0; begin < points.size(); begin += kBlock) {
     const size_t end = std::min(points.size(), begin + kBlock);
-    const Eigen::Matrix3Xf p = toMatrix(points, begin, end);
-    evaluateBlock(p, sdf.data(), &offsets);
-    for (size_t i = begin; i < end; ++i) out[i] = points[i] + offsets.col(static_cast<long>(i - begin));
+    evaluateBlock(points, begin, end, sdf.data(), out.data() + begin, scratch, block);
+    for (size_t i = begin; i < end; ++i) out[i] += points[i];
   }
   return out;
 }

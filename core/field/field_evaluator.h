@@ -1,33 +1,41 @@
-// Evaluates the deformable template field for one shape code on the CPU with Eigen, without
-// libtorch: the viewer's latent-code editor and interpolation re-mesh on every slider move, and
-// the code's share of each layer (W_code * code, a constant per shape) is folded into the biases
+// Evaluates the deformable template field for one shape code on the CPU without libtorch: the
+// viewer's latent-code editor and interpolation re-mesh on every slider move, and the code's share of each layer (W_code * code, a constant per shape) is folded into the biases
 // once, so a point costs only its coordinate's share of the first and skip layers.
 #pragma once
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/field/dense_layer.h"
 #include "core/field/field_weights.h"
 #include "core/field/shape_code.h"
 #include "core/geometry/marching_cubes_grid.h"
 
 namespace dtf::field {
 
-// One MLP with its code fixed.
+// Activations of one block of points, reused across blocks (one per evaluating thread).
+struct MlpScratch {
+  std::vector<float> a, b;
+};
+
+// One MLP with its code fixed, evaluated with dense_layer.h's kernel.
 class PreparedMlp {
  public:
   PreparedMlp() = default;
   PreparedMlp(const MlpWeights& mlp, const std::vector<float>& code);
-  // points: 3 x N; returns outputDim x N.
-  Eigen::MatrixXf forward(const Eigen::Matrix3Xf& points) const;
+  // points: 3 rows of `columns` floats (feature-major, columns a multiple of 32). Returns the
+  // outputs, outputDim() rows of `columns`, inside `scratch` (valid until its next use).
+  const float* forward(const float* points, size_t columns, MlpScratch& scratch) const;
+  int outputDim() const { return layers_.empty() ? 0 : layers_.back().shape.outputs; }
 
  private:
   struct Layer {
-    Eigen::MatrixXf hiddenWeights;  // out x previous width (empty for layer 0)
-    Eigen::MatrixXf pointWeights;   // out x 3 (empty unless layer 0 or the skip layer)
-    Eigen::VectorXf bias;           // b + W_code * code
-    bool relu = true;
+    DenseLayerShape shape;       // inputs = previous width (+ 3 when the layer takes the point)
+    std::vector<float> weights;  // row-major [hidden | point] columns; the code's share is in bias
+    std::vector<float> bias;     // b + W_code * code
+    bool takesPoint = false;
   };
   std::vector<Layer> layers_;
+  size_t widestInput_ = 0;
 };
 
 class FieldEvaluator {
@@ -44,8 +52,9 @@ class FieldEvaluator {
   const ShapeCode& code() const { return code_; }
 
  private:
-  // sdf (and, when offsets is given, o) for one block of points.
-  void evaluateBlock(const Eigen::Matrix3Xf& p, float* sdf, Eigen::Matrix3Xf* offsets) const;
+  // sdf (and, when offsets is given, o) for points[begin, end).
+  void evaluateBlock(const std::vector<Eigen::Vector3f>& points, size_t begin, size_t end, float* sdf,
+                     Eigen::Vector3f* offsets, MlpScratch& scratch, std::vector<float>& block) const;
   ShapeCode code_;
   PreparedMlp template_, deform_;
 };
