@@ -28,3 +28,12 @@ endif()
 add_executable(dtf_render_bench ${CMAKE_CURRENT_SOURCE_DIR}/render/bench/render_bench.cpp)
 target_link_libraries(dtf_render_bench PRIVATE dtf_render dtf_core)
 target_include_directories(dtf_render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
+
+# Root writes into read-only folders anyway, so the tests of that case skip themselves when the
+# suite runs as root (as CI does): run them once more as the unprivileged user nobody.
+if(TARGET dtf_core_tests)
+  add_test(NAME core.read_only_folders_unprivileged
+           COMMAND bash -c "if [ \"$(id -u)\" = 0 ] && command -v runuser >/dev/null; then exec runuser -u nobody -- \"$0\" --gtest_filter='*ReadOnly*'; else exec \"$0\" --gtest_filter='*ReadOnly*'; fi"
+                   $<TARGET_FILE:dtf_core_tests>)
+  set_tests_properties(core.read_only_folders_unprivileged PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "SKIPPED ]")
+endif()

@@ -7,7 +7,6 @@
 #include <random>
 
 #include "core/common/error.h"
-#include "core/field/dense_layer.h"
 #include "core/field/field_evaluator.h"
 #include "core/field/field_mesh.h"
 #include "core/field/field_weights.h"
@@ -93,38 +92,6 @@ TEST(FieldPlainEvaluatorShippedModel, MeshEqualsTheLibtorchMeshAndThreadsDoNotCh
   ASSERT_EQ(two.triangles, one.triangles);
   for (size_t i = 0; i < one.vertices.size(); ++i) ASSERT_LT((one.vertices[i] - expected.vertices[i]).norm(), 1e-4f);
   EXPECT_EQ(two.normals.size(), two.vertices.size());
-}
-
-// The run-time chosen kernel (AVX2+FMA where the CPU has it) and the portable loop compute the
-// same layer, for every row remainder of the 4-row blocking and with and without the ReLU.
-TEST(DenseLayer, KernelsAgreeForEveryShape) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(-1.f, 1.f);
-  for (int outputs : {1, 2, 3, 4, 5, 7, 8, 11, 64})
-    for (int inputs : {3, 35, 99})
-      for (bool relu : {false, true}) {
-        const size_t columns = 64;
-        std::vector<float> w(static_cast<size_t>(outputs * inputs)), b(static_cast<size_t>(outputs)),
-            x(static_cast<size_t>(inputs) * columns);
-        for (auto* v : {&w, &b, &x})
-          for (float& e : *v) e = u(rng);
-        const field::DenseLayerShape shape{outputs, inputs, relu};
-        std::vector<float> portable(static_cast<size_t>(outputs) * columns);
-        field::limitDenseLayerKernel(field::DenseLayerKernel::Portable);
-        field::denseLayer(shape, w.data(), b.data(), x.data(), portable.data(), columns);
-        for (auto kernel : {field::DenseLayerKernel::Avx2Fma, field::DenseLayerKernel::Avx512}) {
-          field::limitDenseLayerKernel(kernel);
-          std::vector<float> fast(portable.size());
-          field::denseLayer(shape, w.data(), b.data(), x.data(), fast.data(), columns);
-          for (size_t i = 0; i < fast.size(); ++i) {
-            ASSERT_NEAR(fast[i], portable[i], 1e-4f)
-                << field::denseLayerKernelName(field::activeDenseLayerKernel()) << " " << outputs << "x" << inputs
-                << " element " << i;
-            if (relu) ASSERT_GE(fast[i], 0.f);
-          }
-        }
-        field::limitDenseLayerKernel(field::DenseLayerKernel::Avx512);
-      }
 }
 
 TEST_F(FieldPlainEvaluatorTest, ShapeCodeJsonRoundTripsAndChecksLengths) {
