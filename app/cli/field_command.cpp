@@ -228,7 +228,7 @@ void runBenchMesh(const FieldArgs& a) {
         for (int r = 0; r < std::max(1, a.repeats); ++r) {
           stats = {};
           auto t0 = std::chrono::steady_clock::now();
-          TriangleMesh m = evaluator < 0 ? nets::extractFieldMesh(model, code, {res, sparse, 1.5f}, device, &stats)
+          TriangleMesh m = evaluator < 0 ? nets::extractFieldMesh(model, code, {res, sparse, 1.5f, true}, device, &stats)
                                          : field::extractShapeMesh(plain, {res, sparse, 1.5f, threads, false}, &stats);
           ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
           tris = m.triangles.size();

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 
 namespace dtf::field {
 namespace {
@@ -86,10 +87,10 @@ std::vector<int> FieldWeights::instancesOf(Category category) const {
 }
 
 FieldWeights readFieldWeights(const std::filesystem::path& file) {
-  const std::string where = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(where, "cannot open the field weights file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parseFieldWeights(readWholeFile(file), file.string());
+}
+
+FieldWeights parseFieldWeights(const std::string& bytes, const std::string& where) {
   if (bytes.size() < 12 || std::memcmp(bytes.data(), kMagic, 8) != 0)
     throw InputError(where, "not a field weights file (no DTFFLD01 signature; write one with `dtf field export`)");
   uint32_t headerBytes = 0;

@@ -41,5 +41,7 @@ struct FieldWeights {
 // is not the expected JSON, layer shapes that do not chain, or fewer (or more) bytes than the
 // header promises.
 FieldWeights readFieldWeights(const std::filesystem::path& file);
+// The same from the file's bytes; `where` names the source in the errors.
+FieldWeights parseFieldWeights(const std::string& bytes, const std::string& where);
 
 }  // namespace dtf::field

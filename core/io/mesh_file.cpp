@@ -39,7 +39,9 @@ TriangleMesh readTriangleMesh(const fs::path& file) {
   if (!OpenMesh::IO::read_mesh(mesh, file.string(), opt))
     throw InputError(file.string(), "OpenMesh could not read it as " + ext.substr(1) + " (corrupt or not a mesh)");
   if (mesh.n_vertices() == 0) throw InputError(file.string(), "contains no vertices");
-  return detail::fromOpenMesh(mesh, opt.vertex_has_normal(), opt.vertex_has_color());
+  TriangleMesh out = detail::fromOpenMesh(mesh, opt.vertex_has_normal(), opt.vertex_has_color());
+  detail::requireFiniteVertices(out.vertices, file);
+  return out;
 }
 
 void writeTriangleMesh(const fs::path& file, const TriangleMesh& mesh) {

@@ -30,6 +30,13 @@ struct PlyElement {
   long long minBytes = 0;  // per item, lists counted with their smallest plausible length
 };
 
+// A whole token that is a finite number.
+bool isFinite(const std::string& token, double& value) {
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return !token.empty() && end == token.c_str() + token.size() && std::isfinite(value);
+}
+
 void checkPly(const fs::path& file, uintmax_t fileBytes) {
   const std::string where = file.string();
   std::ifstream in(file, std::ios::binary);
@@ -94,8 +101,19 @@ void checkPly(const fs::path& file, uintmax_t fileBytes) {
   if (format == "ascii") {
     long long needed = 0, lines = 0;
     for (const PlyElement& e : elements) needed += e.count;
-    while (lines < needed && std::getline(in, line))
-      if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
+    // Every data token must be a finite number: OpenMesh reads "nan" or "inf" in an ASCII PLY as
+    // some finite value without a word, which then poisons a fit or a mesh silently.
+    long long lineNo = 0;
+    while (lines < needed && std::getline(in, line)) {
+      ++lineNo;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      ++lines;
+      std::istringstream tokens(line);
+      double value;
+      for (std::string token; tokens >> token;)
+        if (!isFinite(token, value))
+          throw InputError(where + ": data line " + std::to_string(lineNo), "'" + token + "' is not a finite number");
+    }
     if (lines < needed)
       throw InputError(where, "truncated: the header declares " + std::to_string(needed) + " data lines, the file has " +
                                   std::to_string(lines));
@@ -106,13 +124,6 @@ void checkPly(const fs::path& file, uintmax_t fileBytes) {
   if (needed > static_cast<long double>(fileBytes - headerBytes))
     throw InputError(where, "truncated: the header declares at least " + std::to_string(static_cast<long long>(needed)) +
                                 " bytes of data, the file has " + std::to_string(fileBytes - headerBytes));
-}
-
-// A whole token that is a finite number.
-bool isFinite(const std::string& token, double& value) {
-  char* end = nullptr;
-  value = std::strtod(token.c_str(), &end);
-  return !token.empty() && end == token.c_str() + token.size() && std::isfinite(value);
 }
 
 // OBJ face corners must name vertices that exist: OpenMesh's OBJ reader does not check the vertex
@@ -171,6 +182,12 @@ void checkMeshFileBeforeReading(const fs::path& file, const std::string& ext) {
   if (bytes == 0) throw InputError(file.string(), "empty file (0 bytes)");
   if (ext == ".ply") checkPly(file, bytes);
   if (ext == ".obj") checkObj(file);
+}
+
+void requireFiniteVertices(const std::vector<Eigen::Vector3f>& vertices, const std::filesystem::path& file) {
+  for (size_t i = 0; i < vertices.size(); ++i)
+    if (!vertices[i].allFinite())
+      throw InputError(file.string(), "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
 }
 
 }  // namespace dtf::detail

@@ -3,6 +3,8 @@
 // it for every element it declares (OpenMesh would otherwise read a truncated file as zeros); for
 // OBJ, vertex lines with x y z and face corners that name existing vertices.
 #pragma once
+#include <Eigen/Core>
+#include <vector>
 #include <filesystem>
 #include <string>
 
@@ -10,5 +12,9 @@ namespace dtf::detail {
 
 // ext is ".ply" or ".obj". Throws InputError naming the file.
 void checkMeshFileBeforeReading(const std::filesystem::path& file, const std::string& ext);
+
+// After reading: every vertex coordinate finite (a binary PLY can store NaN or inf as floats).
+// Throws InputError naming the file and the first bad vertex.
+void requireFiniteVertices(const std::vector<Eigen::Vector3f>& vertices, const std::filesystem::path& file);
 
 }  // namespace dtf::detail

@@ -33,6 +33,7 @@ PointCloud readPointCloudPly(const fs::path& file) {
     throw InputError(file.string(), "OpenMesh could not read it as PLY (corrupt or not a point cloud)");
   if (mesh.n_vertices() == 0) throw InputError(file.string(), "contains no points");
   TriangleMesh asMesh = detail::fromOpenMesh(mesh, false, opt.vertex_has_color());
+  detail::requireFiniteVertices(asMesh.vertices, file);
   return PointCloud{std::move(asMesh.vertices), std::move(asMesh.colors)};
 }
 

@@ -1,8 +1,11 @@
 #include "core/nets/field_query.h"
 
 #include "core/common/error.h"
+#include "core/field/field_mesh.h"
+#include "core/field/field_weights.h"
 #include "core/geometry/marching_cubes_dense.h"
 #include "core/geometry/marching_cubes_sparse.h"
+#include "core/nets/field_weights_export.h"
 
 namespace dtf::nets {
 namespace {
@@ -82,6 +85,13 @@ std::vector<Eigen::Vector3f> templateCoordinates(FieldModel& model, const FieldC
 
 TriangleMesh extractFieldMesh(FieldModel& model, const FieldCode& code, const FieldMeshOptions& options,
                               torch::Device device, MarchingCubesStats* stats) {
+  if (device.is_cpu() && !options.libtorchEvaluator) {
+    // On the CPU core/field's evaluator is several times faster than libtorch for the small
+    // point batches of marching cubes, and gives the same triangles (field_plain_evaluator_test).
+    const field::FieldWeights weights = field::parseFieldWeights(fieldWeightsBytes(model), "field model in memory");
+    return field::extractShapeMesh(field::FieldEvaluator(weights, code),
+                                   {options.resolution, options.sparse, options.lipschitzBound, 1, false}, stats);
+  }
   MarchingCubesGrid grid;
   grid.resolution = options.resolution;
   BatchedField field = batchedField(model, code, device);

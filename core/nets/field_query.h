@@ -41,6 +41,9 @@ struct FieldMeshOptions {
   int resolution = 64;    // cells per axis over [-0.55, 0.55]^3
   bool sparse = true;     // sparse (coarse-to-fine) or dense marching cubes
   float lipschitzBound = 2.0f;  // a learned SDF is only roughly a distance: refine generously
+  // On the CPU the mesh is extracted with core/field's evaluator (same triangles, several times
+  // faster); true keeps libtorch's (benchmarks and the tests that compare the two).
+  bool libtorchEvaluator = false;
 };
 TriangleMesh extractFieldMesh(FieldModel& model, const FieldCode& code, const FieldMeshOptions& options = {},
                               torch::Device device = torch::kCPU, MarchingCubesStats* stats = nullptr);

@@ -23,6 +23,10 @@ nlohmann::json describe(CodedMlpImpl& mlp, int codeDim) {
 }  // namespace
 
 void exportFieldWeights(FieldModel& model, const std::filesystem::path& file) {
+  writeBytesAtomically(file, fieldWeightsBytes(model));
+}
+
+std::string fieldWeightsBytes(FieldModel& model) {
   auto& net = *model.net;
   std::vector<std::string> cats;
   for (Category c : model.categories) cats.push_back(categoryName(c));
@@ -47,7 +51,7 @@ void exportFieldWeights(FieldModel& model, const std::filesystem::path& file) {
   appendFloats(out, net.categoryCodes);
   appendFloats(out, net.templateCodes);
   appendFloats(out, net.deformCodes);
-  writeBytesAtomically(file, out);
+  return out;
 }
 
 }  // namespace dtf::nets

@@ -9,5 +9,7 @@ namespace dtf::nets {
 
 // Atomic write of FILE.dtfw.
 void exportFieldWeights(FieldModel& model, const std::filesystem::path& file);
+// The bytes of that file (field::parseFieldWeights reads them back).
+std::string fieldWeightsBytes(FieldModel& model);
 
 }  // namespace dtf::nets

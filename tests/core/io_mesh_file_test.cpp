@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/common/error.h"
 #include "core/io/mesh_file.h"
 #include "core/io/point_cloud_file.h"
@@ -144,6 +146,22 @@ TEST(IoMeshFile, BadFilesAreRefusedWithTheFileNamed) {
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "garbage.obj"), "garbage.obj", "no vertices");
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "mesh.stl"), "mesh.stl", "unsupported");
   EXPECT_INPUT_ERROR(readPointCloudPly(d / "cloud.xyz"), "cloud.xyz", ".ply");
+  // Not-a-number coordinates: OpenMesh would read ASCII "nan" as some finite value, silently.
+  const std::string asciiHeader = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                                  "property float z\nend_header\n";
+  dtf::test::writeAllBytes(d / "nan.ply", asciiHeader + "0 0 0\n1 nan 0\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "nan.ply"), "nan.ply: data line 2", "'nan' is not a finite number");
+  EXPECT_INPUT_ERROR(readPointCloudPly(d / "nan.ply"), "nan.ply: data line 2", "'nan' is not a finite number");
+  dtf::test::writeAllBytes(d / "inf.ply", asciiHeader + "inf 0 0\n1 2 3\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "inf.ply"), "inf.ply: data line 1", "'inf'");
+  PointCloud withNan;
+  withNan.points = {{0, 0, 0}, {1, std::nanf(""), 0}};
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                       "property float z\nend_header\n";
+  binary.append(reinterpret_cast<const char*>(withNan.points[0].data()), 12);
+  binary.append(reinterpret_cast<const char*>(withNan.points[1].data()), 12);
+  dtf::test::writeAllBytes(d / "nanbin.ply", binary);
+  EXPECT_INPUT_ERROR(readPointCloudPly(d / "nanbin.ply"), "nanbin.ply", "vertex 1 has a coordinate that is not a finite number");
 }
 
 TEST(IoMeshFile, InconsistentMeshesAreRefusedOnWrite) {

@@ -83,7 +83,7 @@ TEST(FieldPlainEvaluatorShippedModel, MeshEqualsTheLibtorchMeshAndThreadsDoNotCh
   FieldModel model = loadFieldModel(root / "model");
   const field::FieldWeights weights = field::readFieldWeights(root / "field.dtfw");
   ASSERT_EQ(weights.instanceNames, model.names) << "assets/field/field.dtfw was exported from another model";
-  const TriangleMesh expected = extractFieldMesh(model, instanceFieldCode(model, 2), {32, true, 1.5f});
+  const TriangleMesh expected = extractFieldMesh(model, instanceFieldCode(model, 2), {32, true, 1.5f, /*libtorchEvaluator=*/true});
   const field::FieldEvaluator plain(weights, field::instanceShape(weights, 2));
   const TriangleMesh one = field::extractShapeMesh(plain, {32, true, 1.5f, 1, false});
   const TriangleMesh two = field::extractShapeMesh(plain, {32, true, 1.5f, 2, true});
