@@ -24,7 +24,7 @@ namespace dtf::cli {
 namespace {
 
 struct BenchArgs {
-  std::string frames = "assets/demo", out, detector = "assets/detector", pose = "assets/pose", field = "assets/field",
+  std::string frames = "assets/demo", out, detector = "assets/detector", pose = "assets/pose", field = "assets/field/model",
               device = "cpu";
   int repeats = 5, refine = 2, threads = 0;
 };

@@ -37,7 +37,7 @@ struct DetectArgs {
   std::string frame, out, model = "assets/detector", overlay, device = "cpu";
   int threads = 0;
   // The pose stage (issue 7): on when the pose model folder exists (or is given).
-  std::string poseModel = "assets/pose", fieldModel = "assets/field", meshes, boxes;
+  std::string poseModel = "assets/pose", fieldModel = "assets/field/model", meshes, boxes;
   int refine = 0;
   bool noPose = false;
 };

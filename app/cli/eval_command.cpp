@@ -74,7 +74,7 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
 nlohmann::json evalPipelineStage(const EvalArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   if (a.masks != "detector" && a.masks != "gt") throw InputError("--masks", "must be detector or gt, got '" + a.masks + "'");
-  const std::string fieldDir = a.field.empty() ? "assets/field" : a.field;
+  const std::string fieldDir = a.field.empty() ? "assets/field/model" : a.field;
   nets::FieldModel field = nets::loadFieldModel(fieldDir, device);
   nets::PoseNetwork pose = nets::loadPoseModel(a.poseModel, device);
   std::unique_ptr<nets::DetectorModel> detector;
