@@ -53,6 +53,11 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --assets ${DTF_BAD}/made/assets-cut-dtfw --edit mug --screenshot ${DTF_BAD}/v.png ${DTF_DEMO_FRAME})
   set_tests_properties(cli.bad.eval_frame_without_colour cli.bad.fit_points_not_canonical cli.bad.fit_too_few_points
                        cli.bad.viewer_truncated_dtfw PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  # Legal but suspicious input: a headless viewer says on stderr what its status line says.
+  add_test(NAME cli.viewer_warns_on_stderr COMMAND $<TARGET_FILE:dtf-viewer> --headless --frames 1 --size 320x200
+           --screenshot ${DTF_BAD}/w.png ${DTF_BAD}/made/no-intrinsics/0000)
+  set_tests_properties(cli.viewer_warns_on_stderr PROPERTIES FIXTURES_REQUIRED bad_inputs TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "dtf-viewer: warning: .*no-intrinsics/0000: intrinsics are the REAL275 default")
   dtf_bad_input(viewer_missing_assets "nowhere/assets: --assets must be a folder" $<TARGET_FILE:dtf-viewer> --headless --frames 1
                 --size 320x200 --assets ${DTF_BAD}/nowhere/assets ${DTF_DEMO_FRAME})
   dtf_bad_input(detect_folder_as_frame "is a folder; a frame is named by its prefix" $<TARGET_FILE:dtf> detect --no-pose

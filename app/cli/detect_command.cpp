@@ -120,6 +120,11 @@ void runDetect(const DetectArgs& a) {
                        {"mask_pixels", cv::countNonZero(dets[k].mask)}});
   }
   for (auto& stage : makeStages(a)) stage->run(frame, dets, objects, a.out);
+  // An object the pose stage had to leave out is said here too, not only in RESULT.json.
+  for (size_t k = 0; k < objects.size(); ++k)
+    if (objects[k].contains("dropped"))
+      std::cerr << "note: " << a.frame << " object " << k << " (" << objects[k]["category"].get<std::string>()
+                << "): no pose, " << objects[k]["dropped"].get<std::string>() << "\n";
   nlohmann::json result = {{"frame", a.frame},
                            {"model", a.model},
                            {"image_size", {frame.colorBgr.cols, frame.colorBgr.rows}},

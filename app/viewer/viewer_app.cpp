@@ -297,6 +297,10 @@ int ViewerApp::run() {
   // Headless runs are scripted: a frame that failed to open must fail the run, not give an empty picture.
   const bool failedToOpen = !state_.error.empty();
   if (failedToOpen) std::cerr << "dtf-viewer: " << state_.error << "\n";
+  // The status line's warnings (legal but suspicious input) also go to stderr, as `dtf` prints
+  // them, so that a scripted run sees what a person sees in the window.
+  for (size_t at = state_.status.find("warning: "); at != std::string::npos; at = state_.status.find("warning: ", at + 1))
+    std::cerr << "dtf-viewer: " << state_.status.substr(at, state_.status.find('\n', at) - at) << "\n";
   // Headless with no frame count: enough frames for ImGui to lay its windows out.
   const long frames = options_.frames > 0 ? options_.frames : (options_.headless ? 3 : 0);
 
