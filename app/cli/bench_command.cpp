@@ -7,6 +7,7 @@
 //    "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -36,14 +37,29 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The frames of `folder`, or when it holds none those of its subfolders (assets/demo keeps its
+// clean and real-style frames in clean/ and real/), in name order.
+std::vector<std::string> framesToBenchmark(const std::string& folder) {
+  if (!std::filesystem::is_directory(folder)) throw InputError(folder, "--frames must be a folder of NOCS-layout frames");
+  std::vector<std::string> prefixes = listNocsFrames(folder);
+  if (!prefixes.empty()) return prefixes;
+  std::vector<std::filesystem::path> subfolders;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.is_directory()) subfolders.push_back(entry.path());
+  std::sort(subfolders.begin(), subfolders.end());
+  for (const auto& sub : subfolders)
+    for (std::string& p : listNocsFrames(sub)) prefixes.push_back(std::move(p));
+  if (prefixes.empty()) throw InputError(folder, "no frames (NNNN_color.png) here or in its subfolders to benchmark");
+  return prefixes;
+}
+
 void runBench(const BenchArgs& a) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
   nets::PoseNetwork pose = nets::loadPoseModel(a.pose, device);
   nets::FieldModel field = nets::loadFieldModel(a.field, device);
-  std::vector<std::string> prefixes = listNocsFrames(a.frames);
-  if (prefixes.empty()) throw InputError(a.frames, "no frames (NNNN_color.png) to benchmark");
+  std::vector<std::string> prefixes = framesToBenchmark(a.frames);
 
   std::vector<double> det, peaks, posePerObject, endToEnd, refine, code, mesh;
   int width = 0, height = 0, objects = 0;

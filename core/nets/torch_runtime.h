@@ -12,7 +12,12 @@ namespace dtf::nets {
 // InputError-style message when CUDA is asked for but this libtorch build has none.
 torch::Device parseDevice(const std::string& name);
 
-// Sets torch's intra-op thread count (0 = all cores) and keeps inter-op at 1.
+// Sets torch's intra-op thread count (0 = all cores) and keeps inter-op at 1; also calls
+// keepTensorMemoryOnTheHeap.
 void configureTorchThreads(int threads);
+
+// Makes glibc keep tensor-sized blocks (up to 128 MiB) on the heap for reuse instead of mapping
+// and unmapping them on every allocation (why: see the definition). Process-wide, idempotent.
+void keepTensorMemoryOnTheHeap();
 
 }  // namespace dtf::nets

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <torch/torch.h>
 
 #include "core/nets/torch_runtime.h"
@@ -13,3 +14,17 @@ TEST(TorchRuntime, ThreadCountIsApplied) {
   dtf::nets::configureTorchThreads(1);
   EXPECT_EQ(torch::get_num_threads(), 1);
 }
+
+#ifdef M_MMAP_THRESHOLD
+// An activation-sized tensor (8 MB) must come from the heap, not from a mapping of its own that
+// is unmapped on free and page-faulted in again by the next forward pass.
+TEST(TorchRuntime, TensorSizedBlocksStayOnTheHeap) {
+  dtf::nets::keepTensorMemoryOnTheHeap();
+  const size_t mappedBefore = mallinfo2().hblks;
+  {
+    torch::Tensor activations = torch::ones({2 << 20}, torch::kFloat);
+    EXPECT_EQ(mallinfo2().hblks, mappedBefore);
+    EXPECT_FLOAT_EQ(activations.sum().item<float>(), float(2 << 20));
+  }
+}
+#endif
