@@ -61,6 +61,9 @@ DetectorModel::DetectorModel(const DetectorConfig& c, torch::Device d) : config(
 
 DetectorModel DetectorModel::load(const std::filesystem::path& dir, torch::Device device) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir.string(), "not a detector model folder");
+  // Another model's folder (pose, field) is named as such rather than by the file it lacks.
+  if (!std::filesystem::exists(dir / kConfigName))
+    throw InputError(dir.string(), std::string("not a detector model folder (no ") + kConfigName + ")");
   DetectorModel m(readDetectorConfig(dir / kConfigName), device);
   loadDetectorWeights(m.net, dir / kWeightsName, device);
   m.net->eval();

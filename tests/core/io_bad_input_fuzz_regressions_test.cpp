@@ -45,3 +45,21 @@ TEST(IoBadInputFuzzRegressions, ObjCornersThatNameNoVertex) {
   dtf::test::writeAllBytes(d / "relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
   EXPECT_EQ(readTriangleMesh(d / "relative.obj").triangles.size(), 1u);
 }
+
+// fuzz_mesh_obj (session 4, 60 s run): a coordinate beyond float range ("0666...6", 120 digits)
+// makes OpenMesh's `stream >> float` fail and drop that vertex line, so the quad's corner 4
+// named a vertex it never made (assertion in the fuzz build, out-of-range write in Release).
+// Normal and texture-coordinate indices are checked the same way.
+TEST(IoBadInputFuzzRegressions, ObjNumbersBeyondFloatAndMissingNormals) {
+  const fs::path d = dtf::test::freshTestDir();
+  const std::string huge = "0" + std::string(120, '6');
+  dtf::test::writeAllBytes(d / "huge.obj", "# quad\nv 0 0 0\nv 1 " + huge + " 0 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
+                                           "vt 0 0\nf 1//1 2//1 3//1 4//1\nf 1/1 3/1 4/1\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "huge.obj"), "huge.obj:3", "float range");
+  dtf::test::writeAllBytes(d / "normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "normal.obj"), "normal.obj:5", "normal 2", "1 normals");
+  dtf::test::writeAllBytes(d / "uv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 1e99\nf 1/1 2/1 3/1\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "uv.obj"), "uv.obj:4", "1e99");
+  dtf::test::writeAllBytes(d / "ok.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf 1/1/1 2/1/1 3/1/1\n");
+  EXPECT_EQ(readTriangleMesh(d / "ok.obj").triangles.size(), 1u);
+}

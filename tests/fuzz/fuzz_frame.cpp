@@ -23,7 +23,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-constexpr int kW = 8, kH = 6;
+// At least the reader's minimum frame side (8), or every input stops at the size check (it did:
+// 246 edges in 60 s until the good frame grew from 8x6).
+constexpr int kW = 10, kH = 8;
 const std::array<const char*, 7> kParts = {"_color.png", "_depth.png", "_mask.png", "_coord.png",
                                            "_meta.txt",  "_gt.json",   "intrinsics.json"};
 
@@ -67,7 +69,7 @@ GoodFrame makeGoodFrame() {
 // A valid PNG whose shape and pixels the fuzzer controls.
 std::vector<uint8_t> synthesizedPng(const uint8_t* data, size_t size) {
   if (size < 3) return {};
-  const int w = 1 + data[0] % 12, h = 1 + data[1] % 10;
+  const int w = 1 + data[0] % 16, h = 1 + data[1] % 12;
   const int depth = (data[2] & 1) ? CV_16U : CV_8U;
   const int channels = std::array<int, 4>{1, 3, 4, 2}[(data[2] >> 1) & 3];
   if (channels == 2) return {};  // PNG has no 2-channel form OpenCV writes
