@@ -10,7 +10,10 @@ if(TARGET dtf-viewer)
   find_program(DTF_XVFB_RUN xvfb-run)
   if(DTF_XVFB_RUN)
     add_test(NAME viewer.window_30_frames COMMAND ${DTF_XVFB_RUN} -a $<TARGET_FILE:dtf-viewer> --frames 30 --size 800x500)
-    set_tests_properties(viewer.window_30_frames PROPERTIES TIMEOUT 120)
+    # Window mode saves recent files and the panel layout: into the build tree, not the user's
+    # ~/.config (a layout saved at 800x500 there reopened the user's viewer with panels mid-screen).
+    set_tests_properties(viewer.window_30_frames PROPERTIES TIMEOUT 120
+                         ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/viewer-window-config")
   endif()
   # Headless: writes a screenshot; a second test checks that the file is there and is a PNG.
   set(DTF_VIEWER_SHOT ${CMAKE_CURRENT_BINARY_DIR}/viewer-headless.png)
