@@ -133,8 +133,6 @@ frame_copy f-gtcat && jq '.objects[0].category = "teapot"' "$demo/0000_gt.json" 
 case_run gt_unknown_category error "gt.json category teapot (through the viewer)" -- view f-gtcat/0000
 frame_copy f-gtsize && jq '.objects[0].size[1] = -0.1' "$demo/0000_gt.json" >f-gtsize/0000_gt.json
 case_run gt_negative_size error "gt.json negative size (through the viewer)" -- view f-gtsize/0000
-"$dtf" detect --no-pose --threads 1 --model "$assets/detector" --frame "$demo/0000" --out "$work/good.json" >/dev/null 2>&1
-"$dtf" detect --threads 1 --model "$assets/detector" --pose "$assets/pose" --field "$assets/field/model" --frame "$demo/0000" --out "$work/pose.json" >/dev/null 2>&1
 gt="$root/tests/data/metrics/gt.json" pred="$root/tests/data/metrics/pred.json"
 case_run metrics_good ok "dtf metrics on the fixture pair" -- "$dtf" metrics --gt "$gt" --pred "$pred"
 jq '.frames[0].objects[1].R[0] = 2' "$pred" >pred-R.json
@@ -185,7 +183,6 @@ else
 fi
 case_run out_is_folder error "--out names a folder" -- "$dtf" metrics --gt "$gt" --pred "$pred" --out ro
 case_run out_folder_missing error "--out in a folder that does not exist" -- "$dtf" field mesh --model "$assets/field/model" --category mug --res 16 --out no/such/m.glb --threads 1
-echo keep >m-old.glb
 case_run export_bad_ext error "--out with an unknown extension (.xyz)" -- "$dtf" field mesh --model "$assets/field/model" --category mug --res 16 --out m.xyz --threads 1
 case_run frame_is_folder error "--frame names a folder" -- "$dtf" detect --no-pose --threads 1 --model "$assets/detector" --frame "$demo" --out r.json
 case_run viewer_not_a_frame error "viewer: a path that is no frame" -- view "$work/nothing-here"

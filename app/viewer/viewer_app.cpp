@@ -11,6 +11,7 @@
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shape_actions.h"
 #include "core/common/error.h"
+#include "core/io/frame_warnings.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/viewer_host.h"
 #include "render/gl_api.h"
@@ -297,10 +298,10 @@ int ViewerApp::run() {
   // Headless runs are scripted: a frame that failed to open must fail the run, not give an empty picture.
   const bool failedToOpen = !state_.error.empty();
   if (failedToOpen) std::cerr << "dtf-viewer: " << state_.error << "\n";
-  // The status line's warnings (legal but suspicious input) also go to stderr, as `dtf` prints
-  // them, so that a scripted run sees what a person sees in the window.
-  for (size_t at = state_.status.find("warning: "); at != std::string::npos; at = state_.status.find("warning: ", at + 1))
-    std::cerr << "dtf-viewer: " << state_.status.substr(at, state_.status.find('\n', at) - at) << "\n";
+  // The opened frame's warnings (legal but suspicious input, also on the status line) go to
+  // stderr too, as `dtf` prints them, so that a scripted run sees what a person sees.
+  if (state_.scene)
+    for (const std::string& w : frameWarnings(state_.scene->frame)) std::cerr << "dtf-viewer: warning: " << w << "\n";
   // Headless with no frame count: enough frames for ImGui to lay its windows out.
   const long frames = options_.frames > 0 ? options_.frames : (options_.headless ? 3 : 0);
 
