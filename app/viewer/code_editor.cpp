@@ -8,7 +8,9 @@ void CodeEditor::begin(const field::FieldWeights& weights, Category category, co
   prediction_ = prediction;
   category_ = templateCategory_ = category;
   pca_ = categoryCodePca(weights, category);
-  start_ = v;
+  // A free shape starts at the category's mean training code (all sliders at 0), not at v = 0:
+  // D(p, 0) is no particular shape, while the mean code is a typical instance of the category.
+  start_ = v.empty() ? std::vector<float>(pca_.mean.data(), pca_.mean.data() + pca_.mean.size()) : v;
   start_.resize(static_cast<size_t>(weights.deformNet.codeDim), 0.f);
   code_ = start_;
   shape.setCode(shapeCode());

@@ -13,8 +13,8 @@ namespace dtf::viewer {
 
 class CodeEditor {
  public:
-  // Starts editing v on category `category`'s template; `prediction` is the detection it belongs
-  // to (-1: a free shape).
+  // Starts editing v on category `category`'s template, from `v` (empty: the category's mean
+  // training code); `prediction` is the detection it belongs to (-1: a free shape).
   void begin(const field::FieldWeights& weights, Category category, const std::vector<float>& v, int prediction);
   bool active() const { return active_; }
   int prediction() const { return prediction_; }

@@ -99,7 +99,7 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
       if (ImGui::SliderFloat(label, &value, -1.f, 1.f, "%.3f")) e.setValue(i, value);
     }
   }
-  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the predicted code" : "Reset to the template")) e.reset();
+  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the predicted code" : "Reset to the mean code")) e.reset();
   ImGui::SameLine();
   if (ImGui::Button("Close")) {
     state.editor = CodeEditor{};

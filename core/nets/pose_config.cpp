@@ -47,6 +47,8 @@ json PoseConfig::toJson() const {
         {"viewpoint_sampling", strategies.viewpointSampling},
         {"residual", strategies.residual},
         {"use_codes", strategies.useCodes},
+        {"use_template_code", strategies.useTemplateCode},
+        {"use_deformation_code", strategies.useDeformationCode},
         {"direct_loss", strategies.directLoss}}},
       {"loss_weights",
        {{"pose", weights.pose},
@@ -93,12 +95,17 @@ PoseConfig poseConfigFromJson(const json& j, const std::string& where) {
   if (j.contains("strategies")) {
     const json& s = j["strategies"];
     const std::string w = where + " strategies";
-    checkKeys(s, {"pose_chamfer", "shape_invariant", "viewpoint_sampling", "residual", "use_codes", "direct_loss"}, w);
+    checkKeys(s,
+              {"pose_chamfer", "shape_invariant", "viewpoint_sampling", "residual", "use_codes", "use_template_code",
+               "use_deformation_code", "direct_loss"},
+              w);
     read(s, "pose_chamfer", c.strategies.poseChamfer, w);
     read(s, "shape_invariant", c.strategies.shapeInvariant, w);
     read(s, "viewpoint_sampling", c.strategies.viewpointSampling, w);
     read(s, "residual", c.strategies.residual, w);
     read(s, "use_codes", c.strategies.useCodes, w);
+    read(s, "use_template_code", c.strategies.useTemplateCode, w);
+    read(s, "use_deformation_code", c.strategies.useDeformationCode, w);
     read(s, "direct_loss", c.strategies.directLoss, w);
   }
   if (j.contains("loss_weights")) {

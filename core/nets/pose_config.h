@@ -17,6 +17,11 @@ struct PoseStrategies {
   bool viewpointSampling = true;  // extra partial clouds from a hemisphere of viewpoints
   bool residual = true;           // s = s_res + mean size, t = t_res + mean of points (else direct)
   bool useCodes = true;           // feed [g, v] to the heads (else a category one-hot only)
+  // Finer switches under useCodes, for the ablation of the template and the deformation network
+  // (paper Table 3, cases 3-5): drop g (the template network's category code) or v (the
+  // deformation network's instance code) from the heads' input.
+  bool useTemplateCode = true;
+  bool useDeformationCode = true;
   bool directLoss = true;         // L1 on R (y axis only for symmetric), t and size; not in the paper
 };
 

@@ -20,8 +20,8 @@ torch::nn::Sequential head(int64_t in, int64_t width, int64_t out) {
 
 PoseNetworkImpl::PoseNetworkImpl(const PoseConfig& config, int64_t templateCodeDim, int64_t deformationCodeDim)
     : config_(config),
-      gDim_(config.strategies.useCodes ? templateCodeDim : 0),
-      vDim_(config.strategies.useCodes ? deformationCodeDim : 0),
+      gDim_(config.strategies.useCodes && config.strategies.useTemplateCode ? templateCodeDim : 0),
+      vDim_(config.strategies.useCodes && config.strategies.useDeformationCode ? deformationCodeDim : 0),
       fieldGDim_(templateCodeDim),
       fieldVDim_(deformationCodeDim) {
   encoder_ = register_module("encoder", PointNetEncoder(config.encoder));

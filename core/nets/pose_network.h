@@ -40,7 +40,7 @@ class PoseNetworkImpl : public torch::nn::Module {
   // The field's code sizes this network was built for (whether or not the heads use them).
   int64_t templateCodeDim() const { return fieldGDim_; }
   int64_t deformationCodeDim() const { return fieldVDim_; }
-  bool usesCodes() const { return gDim_ > 0; }
+  bool usesCodes() const { return gDim_ > 0 || vDim_ > 0; }
 
  private:
   PoseConfig config_;

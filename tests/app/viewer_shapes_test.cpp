@@ -64,6 +64,19 @@ TEST(CodeEditor, SlidersMoveTheCodeResetRestoresItAndTheMeshFollows) {
   EXPECT_EQ(e.shape.mesh().triangles, direct.triangles);
 }
 
+TEST(CodeEditor, AFreeShapeStartsAtTheCategorysMeanCode) {
+  const auto& w = shippedWeights();
+  CodeEditor e;
+  e.begin(w, Category::Camera, {}, -1);
+  const CodePca pca = categoryCodePca(w, Category::Camera);
+  ASSERT_EQ(e.code().size(), static_cast<size_t>(pca.mean.size()));
+  for (size_t i = 0; i < e.code().size(); ++i) EXPECT_FLOAT_EQ(e.code()[i], pca.mean[static_cast<long>(i)]);
+  for (float c : e.coefficients()) EXPECT_NEAR(c, 0.f, 1e-4f);  // every slider centred
+  e.setCoefficient(1, 1.f);
+  e.reset();
+  for (float c : e.coefficients()) EXPECT_NEAR(c, 0.f, 1e-4f);
+}
+
 TEST(Interpolation, EndpointsEqualTheTwoCodesMeshesAndBadNamesAreErrors) {
   const auto& w = shippedWeights();
   ViewerState state;

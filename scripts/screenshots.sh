@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# `scripts/screenshots.sh DATA DATA_REAL FIELD_DATA`: remake the pictures in screenshots/ that
+# depend on the shipped models (assets/field, assets/detector, assets/pose), after retraining one.
+#   DATA        clean test scenes:      dtf synth --out DATA --split test --scenes 20 --views 4 --seed 2
+#   DATA_REAL   real-style test scenes: the same with --style real
+#   FIELD_DATA  field test instances:   dtf synth instances --out FIELD_DATA --split test --per-category 5 --seed 1
+# The window picture (viewer_detect.png) needs xvfb-run; without it that one is skipped.
+# The pictures that do not depend on a model (shapes, frames, viewer_frame_boxes, viewer_depth,
+# viewer_open_error) are made by `dtf shapes sheet`, `dtf synth sheet` and the headless viewer.
+set -euo pipefail
+[ $# -eq 3 ] || { echo "usage: scripts/screenshots.sh DATA DATA_REAL FIELD_DATA" >&2; exit 2; }
+data="$1" real="$2" fielddata="$3"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+dtf=build/app/dtf viewer=build/app/dtf-viewer out=screenshots
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+export OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=1
+# The viewer keeps recent files and window settings in XDG_CONFIG_HOME: keep the user's untouched.
+export XDG_CONFIG_HOME="$tmp/config"
+
+# 128^3: at 64^3 the thin bowl walls and laptop lids fall between grid points and show stripes
+"$dtf" field pictures --model assets/field/model --data "$fielddata" --split test --res 128 --out-dir "$out" --threads 2
+"$dtf" detect --frame "$data/scenes/test/0010" --out "$tmp/r.json" --no-pose --overlay "$out/detector.png" --threads 2
+"$dtf" detect --frame "$data/scenes/test/0052" --out "$tmp/r.json" --boxes "$out/pose_clean.png" --threads 2
+"$dtf" detect --frame "$real/scenes/test/0052" --out "$tmp/r.json" --boxes "$out/pose_real.png" --threads 2
+
+"$viewer" --headless --frame assets/demo/clean/0001 --detect --select 0 --edit object:0 --view shape \
+  --panel editor objects --screenshot "$out/viewer_code_editor.png"
+"$viewer" --headless --frame assets/demo/clean/0000 --interp mug_0000,mug_0003,0.5 --offsets --slice 0 \
+  --view shape --panel interp --screenshot "$out/viewer_interpolation.png"
+if command -v xvfb-run >/dev/null; then
+  # The real window (GLFW on X), not the offscreen renderer: what a user sees after pressing D.
+  xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --frame assets/demo/clean/0000 --detect --select 1 \
+    --frames 90 --screenshot "$out/viewer_detect.png"
+else
+  echo "screenshots: xvfb-run not found, viewer_detect.png left as it is" >&2
+fi
+echo "screenshots: written to $out/ (look at them)"
