@@ -15,6 +15,7 @@
 
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
+#include "core/common/category.h"
 #include "core/common/error.h"
 #include "core/io/nocs_frame_reader.h"
 #include "core/nets/detector_evaluation.h"
@@ -64,8 +65,16 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
   j["device"] = a.device;
   j["input_size"] = {model.config.inputWidth, model.config.inputHeight};
   j["score_threshold"] = model.config.scoreThreshold;
-  std::cout << std::fixed << std::setprecision(3) << "mean AP " << j["mean"]["ap"].get<double>() << ", "
-            << eval.msPerFrame << " ms/frame over " << eval.frames << " frames\n";
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "category  objects  hits  named wrongly  detections     AP\n";
+  for (int i = 0; i < 6; ++i) {
+    const auto& c = eval.categories[i];
+    std::cout << std::left << std::setw(8) << categoryName(kCategories[i]) << std::right << std::setw(9)
+              << c.groundTruths << std::setw(6) << c.hits << std::setw(15) << c.missedAsOtherCategory << std::setw(12)
+              << c.detections << std::setw(7) << c.ap << "\n";
+  }
+  std::cout << "mean AP " << j["mean"]["ap"].get<double>() << ", " << eval.msPerFrame << " ms/frame over "
+            << eval.frames << " frames\n";
   return j;
 }
 

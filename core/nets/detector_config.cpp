@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/common/atomic_file.h"
+#include "core/common/category.h"
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 
@@ -33,11 +34,40 @@ Field field(T DetectorConfig::*member, double lo, double hi) {
           [member](const DetectorConfig& c) { return nlohmann::json(c.*member); }};
 }
 
+// An object {"bottle": m, ..., "mug": m} (absent categories stay 0), or one number for all.
+Field perCategoryMetres(std::array<double, 6> DetectorConfig::*member) {
+  return {[member](const nlohmann::json& v, DetectorConfig& c, const std::string& where) {
+            auto check = [&](const nlohmann::json& x, const std::string& at) {
+              if (!x.is_number() || x.get<double>() < 0 || x.get<double>() > 10)
+                throw InputError(at, "must be a distance in metres in [0, 10], got " + x.dump());
+              return x.get<double>();
+            };
+            if (v.is_number()) {
+              (c.*member).fill(check(v, where));
+              return;
+            }
+            if (!v.is_object()) throw InputError(where, "must be a number or an object keyed by category");
+            (c.*member).fill(0);
+            for (const auto& [name, x] : v.items()) {
+              const auto cat = categoryFromName(name);
+              if (!cat || *cat == Category::Distractor)
+                throw InputError(where, "unknown category '" + name + "' (bottle, bowl, camera, can, laptop, mug)");
+              (c.*member)[static_cast<size_t>(categoryIndex(*cat))] = check(x, where + " '" + name + "'");
+            }
+          },
+          [member](const DetectorConfig& c) {
+            nlohmann::json j = nlohmann::json::object();
+            for (int i = 0; i < 6; ++i) j[categoryName(kCategories[i])] = (c.*member)[static_cast<size_t>(i)];
+            return j;
+          }};
+}
+
 const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> table = {
       {"inputWidth", field(&DetectorConfig::inputWidth, 32, 4096)},
       {"inputHeight", field(&DetectorConfig::inputHeight, 32, 4096)},
       {"baseWidth", field(&DetectorConfig::baseWidth, 2, 256)},
+      {"encoderStages", field(&DetectorConfig::encoderStages, 3, 4)},
       {"codeSize", field(&DetectorConfig::codeSize, 1, 1024)},
       {"depthMeanM", field(&DetectorConfig::depthMeanM, 0.0, 100.0)},
       {"depthStdM", field(&DetectorConfig::depthStdM, 1e-3, 100.0)},
@@ -56,6 +86,7 @@ const std::map<std::string, Field>& fields() {
       {"topK", field(&DetectorConfig::topK, 1, 10000)},
       {"scoreThreshold", field(&DetectorConfig::scoreThreshold, 0.0, 1.0)},
       {"minDistancePx", field(&DetectorConfig::minDistancePx, 0.0, 1e4)},
+      {"minDistanceM", perCategoryMetres(&DetectorConfig::minDistanceM)},
       {"maskThreshold", field(&DetectorConfig::maskThreshold, 0.0, 1.0)},
   };
   return table;
@@ -72,9 +103,12 @@ DetectorConfig detectorConfigFromJson(const nlohmann::json& j, const std::string
     if (it == fields().end()) throw InputError(where, "unknown field '" + key + "'");
     it->second.read(value, c, where + " field '" + key + "'");
   }
-  // The encoder has three stride-2 stages and the heads run at stride 4: sizes must divide by 8.
-  if (c.inputWidth % 8 != 0 || c.inputHeight % 8 != 0)
-    throw InputError(where, "inputWidth and inputHeight must be multiples of 8");
+  // Every stride-2 stage must halve the map exactly: sizes must divide by 2^encoderStages.
+  const int divisor = 1 << c.encoderStages;
+  if (c.inputWidth % divisor != 0 || c.inputHeight % divisor != 0)
+    throw InputError(where, "inputWidth and inputHeight must be multiples of " + std::to_string(divisor) + " (2^" +
+                                std::to_string(c.encoderStages) + " for " + std::to_string(c.encoderStages) +
+                                " encoder stages)");
   return c;
 }
 

@@ -3,6 +3,7 @@
 // settings that produced it (training input: assets/detector/train_config.json; a model folder
 // keeps its resolved copy, detector_config.json, beside the weights).
 #pragma once
+#include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,7 +15,10 @@ struct DetectorConfig {
   // the heads run at output stride 4 of that input.
   int inputWidth = 320;
   int inputHeight = 240;
-  int baseWidth = 16;  // encoder widths w, 2w, 4w per stream
+  int baseWidth = 16;  // encoder widths w, 2w, 4w (, 8w) per stream
+  // Stride-2 encoder stages per stream: 3 (detectors v1-v4) or 4 (a stride-16 stage whose
+  // receptive field covers a whole object at 320x240; its map is merged back into stride 8).
+  int encoderStages = 3;
   int codeSize = 64;   // channels of the deformation-feature map V (= the field's code size)
   double depthMeanM = 0.8, depthStdM = 0.4;  // depth normalisation (metres)
 
@@ -36,6 +40,10 @@ struct DetectorConfig {
   int topK = 64;
   double scoreThreshold = 0.3;
   double minDistancePx = 10.0;  // in full-resolution pixels; 0 turns the suppression off
+  // The same in metres at the stronger peak's depth, per category of that peak (bottle .. mug;
+  // 0: off; the larger of the two distances applies): a laptop's duplicate peaks lie farther
+  // apart than a can's. Needs the camera's focal length (detect() on an RgbdFrame has it).
+  std::array<double, 6> minDistanceM{};
   double maskThreshold = 0.5;
 
   int outputStride() const { return 4; }

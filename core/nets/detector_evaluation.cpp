@@ -19,7 +19,7 @@ nlohmann::json DetectorEvaluation::toJson() const {
   for (int i = 0; i < 6; ++i) {
     const auto& s = categories[i];
     nlohmann::json c = {{"ground_truths", s.groundTruths}, {"detections", s.detections}, {"hits", s.hits},
-                        {"ap", s.ap}};
+                        {"ap", s.ap}, {"missed_as_other_category", s.missedAsOtherCategory}};
     c["mean_mask_iou"] = s.hits ? nlohmann::json(s.meanMaskIou) : nlohmann::json(nullptr);
     c["code_count"] = s.codeCount;
     c["mean_code_error_l2"] = s.codeCount ? nlohmann::json(s.meanCodeError) : nlohmann::json(nullptr);
@@ -61,7 +61,7 @@ DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem:
       if (e.category != Category::Distractor && cv::countNonZero(frame.mask == e.instanceId) > 0)
         ++eval.categories[categoryIndex(e.category)].groundTruths;
     std::sort(dets.begin(), dets.end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
-    std::vector<int> hitIds;
+    std::vector<int> hitIds, wronglyNamedIds;
     for (const Detection& d : dets) {
       const int ci = categoryIndex(d.category);
       auto& stats = eval.categories[ci];
@@ -71,6 +71,8 @@ DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem:
       if (u >= 0 && v >= 0 && u < frame.mask.cols && v < frame.mask.rows) {
         const int id = frame.mask.at<uint8_t>(v, u);
         const MetaEntry* meta = id != 255 ? frame.metaFor(id) : nullptr;
+        if (meta && meta->category != Category::Distractor && meta->category != d.category)
+          wronglyNamedIds.push_back(id);
         if (meta && meta->category == d.category && std::find(hitIds.begin(), hitIds.end(), id) == hitIds.end()) {
           hit = true;
           hitIds.push_back(id);
@@ -91,6 +93,11 @@ DetectorEvaluation evaluateDetector(DetectorModel& model, const std::filesystem:
       }
       scored[ci].push_back({d.score, hit});
     }
+    std::sort(wronglyNamedIds.begin(), wronglyNamedIds.end());
+    wronglyNamedIds.erase(std::unique(wronglyNamedIds.begin(), wronglyNamedIds.end()), wronglyNamedIds.end());
+    for (int id : wronglyNamedIds)
+      if (std::find(hitIds.begin(), hitIds.end(), id) == hitIds.end())
+        ++eval.categories[categoryIndex(frame.metaFor(id)->category)].missedAsOtherCategory;
     ++eval.frames;
     if (onFrame) onFrame(static_cast<int>(f + 1), static_cast<int>(prefixes.size()));
   }

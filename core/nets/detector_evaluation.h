@@ -19,6 +19,9 @@ namespace dtf::nets {
 
 struct DetectorCategoryStats {
   int groundTruths = 0, detections = 0, hits = 0;
+  // Objects of this category without a hit that a peak of another category lands on: the
+  // detector found the object but named it wrongly (these count as misses in the AP).
+  int missedAsOtherCategory = 0;
   double ap = 0, meanMaskIou = 0;
   int codeCount = 0;
   double meanCodeError = 0, meanReferenceNorm = 0;

@@ -1,5 +1,6 @@
 #include "core/nets/detector_model.h"
 
+#include <algorithm>
 #include <chrono>
 #include <opencv2/imgproc.hpp>
 
@@ -18,13 +19,31 @@ double msSince(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
-std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize) {
+std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize,
+                                        const cv::Mat& depthMm, double focalPx) {
   torch::NoGradGuard noGrad;
   const double cell = double(fullSize.width) / config.outputWidth();  // full-res pixels per grid cell
   PeakOptions po;
   po.topK = config.topK;
   po.scoreThreshold = config.scoreThreshold;
   po.minDistance = config.minDistancePx / cell;
+  const bool metric = std::any_of(config.minDistanceM.begin(), config.minDistanceM.end(), [](double m) { return m > 0; });
+  if (metric && focalPx > 0 && depthMm.size() == fullSize && depthMm.type() == CV_16UC1) {
+    // The nearest valid reading in the peak's cell (its front surface); no reading: no radius.
+    po.radiusOf = [&, cell](const HeatmapPeak& p) {
+      const int x0 = static_cast<int>(p.x * cell), y0 = static_cast<int>(p.y * cell);
+      const int x1 = std::min(fullSize.width, static_cast<int>((p.x + 1) * cell)),
+                y1 = std::min(fullSize.height, static_cast<int>((p.y + 1) * cell));
+      uint16_t nearest = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const uint16_t z = depthMm.at<uint16_t>(y, x);
+          if (z > 0 && (nearest == 0 || z < nearest)) nearest = z;
+        }
+      const double metres = config.minDistanceM[static_cast<size_t>(p.categoryIndex)];
+      return nearest ? focalPx * metres / (nearest * 1e-3) / cell : 0.0;
+    };
+  }
   auto peaks = extractPeaks(torch::sigmoid(out.heatmapLogits[0]), po);
 
   // Foreground at full resolution (bilinear), then one mask per peak.
@@ -84,10 +103,11 @@ std::vector<Detection> DetectorModel::detect(const RgbdFrame& frame, DetectionTi
                          "; the detector needs at least " + std::to_string(minWidth) + "x" + std::to_string(minHeight) +
                          " pixels (a quarter of its " + std::to_string(config.inputWidth) + "x" +
                          std::to_string(config.inputHeight) + " input)");
-  return detect(frame.colorBgr, frame.depthMm, timing);
+  return detect(frame.colorBgr, frame.depthMm, timing, frame.intrinsics.fx);
 }
 
-std::vector<Detection> DetectorModel::detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing) {
+std::vector<Detection> DetectorModel::detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing,
+                                             double focalPx) {
   if (colorBgr.type() != CV_8UC3 || depthMm.type() != CV_16UC1 || colorBgr.size() != depthMm.size())
     throw std::invalid_argument("detect: colour must be 8-bit BGR and depth 16-bit millimetres of the same size");
   torch::NoGradGuard noGrad;
@@ -101,7 +121,7 @@ std::vector<Detection> DetectorModel::detect(const cv::Mat& colorBgr, const cv::
   if (device.is_cuda()) torch::cuda::synchronize();
   if (timing) timing->networkMs = msSince(t0);
   auto t1 = std::chrono::steady_clock::now();
-  auto dets = decodeDetections(out, config, colorBgr.size());
+  auto dets = decodeDetections(out, config, colorBgr.size(), depthMm, focalPx);
   if (timing) timing->decodeMs = msSince(t1);
   return dets;
 }

@@ -30,7 +30,9 @@ struct DetectionTiming {
 
 // The peaks of one frame's output (batch item 0) as detections with masks at fullSize; the
 // mask rule is assignForegroundToPeaks (detector_mask_assignment.h) with a gap of two grid cells.
-std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize);
+// depthMm (full size) and focalPx, when given, turn on config.minDistanceM.
+std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize,
+                                        const cv::Mat& depthMm = {}, double focalPx = 0);
 
 class DetectorModel {
  public:
@@ -41,7 +43,9 @@ class DetectorModel {
   void save(const std::filesystem::path& dir);
 
   // colorBgr CV_8UC3 and depthMm CV_16UC1 of the same size, any size (resized to the input).
-  std::vector<Detection> detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing = nullptr);
+  // focalPx: the camera's focal length in pixels of colorBgr (0: unknown, minDistanceM off).
+  std::vector<Detection> detect(const cv::Mat& colorBgr, const cv::Mat& depthMm, DetectionTiming* timing = nullptr,
+                                double focalPx = 0);
   // The same on a frame read from disk, after checking that it is not far smaller than the
   // network's input (below a quarter of it a few pixels would be upsampled into confident
   // nonsense): throws InputError naming the colour file then.

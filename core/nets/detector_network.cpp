@@ -26,8 +26,8 @@ torch::Tensor CountedConvImpl::forward(const torch::Tensor& x) {
   return y;
 }
 
-ConvBnReluImpl::ConvBnReluImpl(int in, int out, int stride) {
-  conv_ = register_module("conv", CountedConv(in, out, 3, stride, false));
+ConvBnReluImpl::ConvBnReluImpl(int in, int out, int stride, int kernel) {
+  conv_ = register_module("conv", CountedConv(in, out, kernel, stride, false));
   bn_ = register_module("bn", torch::nn::BatchNorm2d(out));
 }
 
@@ -60,11 +60,13 @@ torch::Tensor DetectorOutput::segmentation() const {
   return torch::sigmoid(segGlobalLogits) * torch::sigmoid(segLocalLogits);
 }
 
-DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config) : codeSize_(config.codeSize) {
+DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config)
+    : codeSize_(config.codeSize), stages_(config.encoderStages) {
   const int w = config.baseWidth;
-  const int widths[3] = {w, 2 * w, 4 * w};
+  const int widths[4] = {w, 2 * w, 4 * w, 8 * w};
   int inRgb = 3, inDepth = 2;
-  for (int s = 0; s < 3; ++s) {
+  // Module names stay those of the 3-stage network so that its weights load unchanged.
+  for (int s = 0; s < stages_; ++s) {
     const std::string n = std::to_string(s);
     rgb_.push_back(register_module("rgb" + n + "a", ConvBnRelu(inRgb, widths[s], 2)));
     rgb_.push_back(register_module("rgb" + n + "b", ConvBnRelu(widths[s], widths[s], 1)));
@@ -73,8 +75,11 @@ DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config) : codeSize_(confi
     fusion_.push_back(register_module("fusion" + n, WAdaIn(widths[s])));
     inRgb = inDepth = widths[s];
   }
-  // Upsampling stage: the stride-8 fused map (8w channels) x2, concatenated with the stride-4
-  // fused map (4w channels).
+  // A 4th stage's fused map (16w channels) x2, concatenated with the stride-8 fused map (8w),
+  // merged back to 8w channels.
+  if (stages_ == 4) lateral3_ = register_module("lateral3", ConvBnRelu(16 * w + 8 * w, 8 * w, 1, 1));
+  // Upsampling stage: the stride-8 map (8w channels) x2, concatenated with the stride-4 fused map
+  // (4w channels).
   up1_ = register_module("up1", ConvBnRelu(8 * w + 4 * w, 4 * w, 1));
   up2_ = register_module("up2", ConvBnRelu(4 * w, 4 * w, 1));
   heatHidden_ = register_module("heatHidden", CountedConv(4 * w, 4 * w, 3, 1, true));
@@ -89,19 +94,23 @@ DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config) : codeSize_(confi
 }
 
 DetectorOutput DetectorNetImpl::forward(const torch::Tensor& color, const torch::Tensor& depth) {
-  torch::Tensor r = color, d = depth, fusedStride4;
-  for (int s = 0; s < 3; ++s) {
+  torch::Tensor r = color, d = depth, fusedStride4, fusedStride8;
+  for (int s = 0; s < stages_; ++s) {
     r = rgb_[2 * s + 1]->forward(rgb_[2 * s]->forward(r));
     d = depth_[2 * s + 1]->forward(depth_[2 * s]->forward(d));
     r = fusion_[s]->forward(r, d);
     if (s == 1) fusedStride4 = torch::cat({r, d}, 1);
+    if (s == 2) fusedStride8 = torch::cat({r, d}, 1);
   }
-  auto fused = torch::cat({r, d}, 1);
-  auto up = F::interpolate(fused, F::InterpolateFuncOptions()
-                                      .size(std::vector<int64_t>{fusedStride4.size(2), fusedStride4.size(3)})
-                                      .mode(torch::kBilinear)
-                                      .align_corners(false));
-  auto features = up2_->forward(up1_->forward(torch::cat({up, fusedStride4}, 1)));
+  auto resizeTo = [](const torch::Tensor& x, const torch::Tensor& like) {
+    return F::interpolate(x, F::InterpolateFuncOptions()
+                                 .size(std::vector<int64_t>{like.size(2), like.size(3)})
+                                 .mode(torch::kBilinear)
+                                 .align_corners(false));
+  };
+  if (stages_ == 4)
+    fusedStride8 = lateral3_->forward(torch::cat({resizeTo(torch::cat({r, d}, 1), fusedStride8), fusedStride8}, 1));
+  auto features = up2_->forward(up1_->forward(torch::cat({resizeTo(fusedStride8, fusedStride4), fusedStride4}, 1)));
 
   const auto inputSize = std::vector<int64_t>{color.size(2), color.size(3)};
   auto upsample = [&](const torch::Tensor& x) {

@@ -1,8 +1,10 @@
 // The RGB-D detector network (paper Section 3.1, "multi-modal representation extraction"), sized
-// for a 2-core CPU: two small convolutional streams (RGB and depth), three stride-2 stages of two
-// 3x3 conv+BN+ReLU each (widths w, 2w, 4w), a W-AdaIN block after every stage that re-styles the
-// RGB features with statistics predicted from the depth features, the two streams concatenated,
-// one upsampling stage (with a skip from stride 4) to output stride 4, and three heads:
+// for a 2-core CPU: two small convolutional streams (RGB and depth), `encoderStages` (3 or 4)
+// stride-2 stages of two 3x3 conv+BN+ReLU each (widths w, 2w, 4w[, 8w]), a W-AdaIN block after
+// every stage that re-styles the RGB features with statistics predicted from the depth features,
+// the two streams concatenated, a top-down path back to output stride 4 (a 4th stage's stride-16
+// map is upsampled and merged into stride 8 by a 1x1 conv; then the stride-8 map is upsampled and
+// merged with stride 4), and three heads:
 //   heatmap   Y: one channel per category (logits; sigmoid gives CenterNet scores),
 //   codes     V: the deformation-feature map, codeSize channels,
 //   masks     S = sigmoid(S_g) * sigmoid(S_l): S_g from the heatmap branch, S_l from the code
@@ -43,10 +45,10 @@ class CountedConvImpl : public torch::nn::Module {
 };
 TORCH_MODULE(CountedConv);
 
-// 3x3 conv (stride 1 or 2) + batch norm + ReLU.
+// kxk conv (stride 1 or 2; 3x3 unless told) + batch norm + ReLU.
 class ConvBnReluImpl : public torch::nn::Module {
  public:
-  ConvBnReluImpl(int in, int out, int stride);
+  ConvBnReluImpl(int in, int out, int stride, int kernel = 3);
   torch::Tensor forward(const torch::Tensor& x);
 
  private:
@@ -92,6 +94,10 @@ class DetectorNetImpl : public torch::nn::Module {
   int codeSize_;
   std::vector<ConvBnRelu> rgb_, depth_;  // two per stage: [2 * stage + k]
   std::vector<WAdaIn> fusion_;
+  int stages_;
+  // Stride-16 -> stride-8 merge, present with a 4th stage only (a 1x1 conv: at 40x30 cells a 3x3
+  // over 24w channels would cost more than the whole 4th stage).
+  ConvBnRelu lateral3_{nullptr};
   ConvBnRelu up1_{nullptr}, up2_{nullptr};
   CountedConv heatHidden_{nullptr}, heatOut_{nullptr}, segGlobal_{nullptr};
   CountedConv codeHidden_{nullptr}, codeOut_{nullptr}, segLocal_{nullptr};

@@ -1,5 +1,7 @@
 #include "core/nets/detector_peaks.h"
 
+#include <algorithm>
+
 namespace dtf::nets {
 
 std::vector<HeatmapPeak> extractPeaks(const torch::Tensor& heatmap, const PeakOptions& options) {
@@ -15,7 +17,7 @@ std::vector<HeatmapPeak> extractPeaks(const torch::Tensor& heatmap, const PeakOp
   auto s = scores.accessor<float, 1>();
   auto idx = indices.accessor<int64_t, 1>();
   std::vector<HeatmapPeak> peaks;
-  const double minD2 = options.minDistance * options.minDistance;
+  std::vector<double> radius2;  // per kept peak
   for (int64_t i = 0; i < k; ++i) {
     if (s[i] < options.scoreThreshold || s[i] <= 0) break;  // topk is sorted
     HeatmapPeak p;
@@ -24,11 +26,15 @@ std::vector<HeatmapPeak> extractPeaks(const torch::Tensor& heatmap, const PeakOp
     p.y = static_cast<int>((idx[i] % (h * w)) / w);
     p.x = static_cast<int>(idx[i] % w);
     bool tooClose = false;
-    for (const HeatmapPeak& q : peaks) {
+    for (size_t j = 0; j < peaks.size() && !tooClose; ++j) {
+      const HeatmapPeak& q = peaks[j];
       const double d2 = double(p.x - q.x) * (p.x - q.x) + double(p.y - q.y) * (p.y - q.y);
-      if (options.minDistance > 0 && d2 < minD2) tooClose = true;
+      tooClose = d2 < radius2[j];
     }
-    if (!tooClose) peaks.push_back(p);
+    if (tooClose) continue;
+    const double r = std::max(options.minDistance, options.radiusOf ? options.radiusOf(p) : 0.0);
+    peaks.push_back(p);
+    radius2.push_back(r * r);
   }
   return peaks;
 }

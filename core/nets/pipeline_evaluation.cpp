@@ -111,7 +111,7 @@ PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, 
     PipelineTiming dt;
     if (detector) {
       DetectionTiming t;
-      dets = detector->detect(frame.colorBgr, frame.depthMm, &t);
+      dets = detector->detect(frame, &t);
       dt.detectorMs = t.networkMs;
       dt.peaksMs = t.decodeMs;
     } else {

@@ -7,6 +7,7 @@
 #include "core/common/error.h"
 #include "core/nets/detector_losses.h"
 #include "core/nets/detector_mask_assignment.h"
+#include "core/nets/detector_model.h"
 #include "core/nets/detector_peaks.h"
 #include "core/nets/torch_runtime.h"
 #include "detector_toy_frames.h"
@@ -53,6 +54,50 @@ TEST(DetectorPeaks, MinimumDistanceKeepsTheStrongerOfTwoCloseMaxima) {
   EXPECT_EQ(peaks[0].categoryIndex, 1);
 }
 
+TEST(DetectorPeaks, APerPeakRadiusSuppressesWithinTheStrongerPeaksRadiusOnly) {
+  auto hm = torch::zeros({6, 40, 40});
+  hm[4][10][10] = 0.9f;  // a laptop: radius 6 cells
+  hm[4][10][15] = 0.8f;  // 5 cells away: its duplicate, suppressed
+  hm[3][30][10] = 0.7f;  // a can: radius 2 cells
+  hm[3][30][13] = 0.6f;  // 3 cells away: a second can, kept
+  PeakOptions o;
+  o.minDistance = 1;
+  o.radiusOf = [](const HeatmapPeak& p) { return p.categoryIndex == 4 ? 6.0 : 2.0; };
+  auto peaks = extractPeaks(hm, o);
+  ASSERT_EQ(peaks.size(), 3u);
+  EXPECT_EQ(peaks[0].x, 10);
+  EXPECT_EQ(peaks[1].y, 30);
+  EXPECT_EQ(peaks[2].x, 13);
+  // Without it, minDistance alone keeps all four.
+  o.radiusOf = nullptr;
+  EXPECT_EQ(extractPeaks(hm, o).size(), 4u);
+}
+
+TEST(DetectorPeaks, TheMetricRadiusShrinksWithDepthThroughTheFocalLength) {
+  // Two laptop peaks 6 cells (48 px at 640 wide, stride 8) apart. At 0.5 m a 0.1 m radius is
+  // 577.5 * 0.1 / 0.5 = 115 px: one object. At 2 m it is 29 px: two objects.
+  configureTorchThreads(1);
+  DetectorConfig c = toy::tinyDetectorConfig();
+  c.inputWidth = 320;
+  c.inputHeight = 240;
+  c.scoreThreshold = 0.3;
+  c.minDistanceM.fill(0);
+  c.minDistanceM[4] = 0.1;  // laptop
+  DetectorOutput out;
+  out.heatmapLogits = torch::full({1, 6, 60, 80}, -10.0f);
+  out.heatmapLogits[0][4][30][30] = 3.0f;
+  out.heatmapLogits[0][4][30][36] = 2.0f;
+  out.codes = torch::zeros({1, c.codeSize, 60, 80});
+  out.segGlobalLogits = torch::full({1, 1, 240, 320}, 10.0f);
+  out.segLocalLogits = torch::full({1, 1, 240, 320}, 10.0f);
+  const cv::Size full(640, 480);
+  EXPECT_EQ(decodeDetections(out, c, full, cv::Mat(full, CV_16UC1, cv::Scalar(500)), 577.5).size(), 1u);
+  EXPECT_EQ(decodeDetections(out, c, full, cv::Mat(full, CV_16UC1, cv::Scalar(2000)), 577.5).size(), 2u);
+  // No focal length, or no depth reading at the peak: the pixel rule alone.
+  EXPECT_EQ(decodeDetections(out, c, full, cv::Mat(full, CV_16UC1, cv::Scalar(500)), 0).size(), 2u);
+  EXPECT_EQ(decodeDetections(out, c, full, cv::Mat(full, CV_16UC1, cv::Scalar(0)), 577.5).size(), 2u);
+}
+
 TEST(DetectorPeaks, EmptyHeatmapGivesNoPeak) {
   EXPECT_TRUE(extractPeaks(torch::zeros({6, 8, 8}), PeakOptions{}).empty());
   EXPECT_TRUE(extractPeaks(torch::full({6, 8, 8}, 0.1f), PeakOptions{}).empty());
@@ -75,6 +120,32 @@ TEST(DetectorSegmentation, FusionIsTheProductOfTheTwoSigmoidsAtInputSize) {
   auto reference = torch::binary_cross_entropy(s, target);
   EXPECT_NEAR(fusedSegmentationLoss(out.segGlobalLogits, out.segLocalLogits, target).item<float>(),
               reference.item<float>(), 1e-4);
+}
+
+TEST(DetectorNetwork, AFourthStageKeepsTheOutputShapesAndTheThreeStageNames) {
+  configureTorchThreads(1);
+  DetectorConfig c3 = toy::tinyDetectorConfig(), c4 = c3;
+  c4.encoderStages = 4;
+  torch::manual_seed(1);
+  DetectorNet net3(c3), net4(c4);
+  net3->eval();
+  net4->eval();
+  // Same output shapes: the heads run at stride 4 whatever the encoder's depth.
+  auto color = torch::randn({1, 3, c3.inputHeight, c3.inputWidth}), depth = torch::randn({1, 2, c3.inputHeight, c3.inputWidth});
+  auto out3 = net3->forward(color, depth), out4 = net4->forward(color, depth);
+  EXPECT_EQ(out4.heatmapLogits.sizes(), out3.heatmapLogits.sizes());
+  EXPECT_EQ(out4.codes.sizes(), out3.codes.sizes());
+  EXPECT_EQ(out4.segLocalLogits.sizes(), out3.segLocalLogits.sizes());
+  // Every tensor of the 3-stage network exists with the same shape in the 4-stage one, so the
+  // module names (and the shipped 3-stage weights) are unchanged by the option.
+  auto p4 = net4->named_parameters(true);
+  for (const auto& p : net3->named_parameters(true)) {
+    ASSERT_TRUE(p4.contains(p.key())) << p.key();
+    EXPECT_EQ(p4[p.key()].sizes(), p.value().sizes()) << p.key();
+  }
+  EXPECT_TRUE(p4.contains("rgb3a.conv.conv.weight"));
+  EXPECT_TRUE(p4.contains("lateral3.conv.conv.weight"));
+  EXPECT_GT(countParameters(*net4), countParameters(*net3));
 }
 
 TEST(DetectorSegmentation, FocalLossMatchesTheFormulaOnOnePixel) {
@@ -148,6 +219,23 @@ TEST(DetectorConfig, RoundTripsAndRejectsTyposAndBadValues) {
   EXPECT_THROW(detectorConfigFromJson({{"baseWidht", 16}}, "x.json"), dtf::InputError);
   EXPECT_THROW(detectorConfigFromJson({{"baseWidth", 1.5}}, "x.json"), dtf::InputError);
   EXPECT_THROW(detectorConfigFromJson({{"inputWidth", 100}}, "x.json"), dtf::InputError);  // not a multiple of 8
+  // 4 stages halve four times: 328 divides by 8, not by 16.
+  EXPECT_NO_THROW(detectorConfigFromJson({{"inputWidth", 328}}, "x.json"));
+  EXPECT_THROW(detectorConfigFromJson({{"inputWidth", 328}, {"encoderStages", 4}}, "x.json"), dtf::InputError);
+  EXPECT_THROW(detectorConfigFromJson({{"encoderStages", 5}}, "x.json"), dtf::InputError);
+  c.encoderStages = 4;
+  EXPECT_EQ(detectorConfigFromJson(detectorConfigToJson(c), "test").encoderStages, 4);
+  EXPECT_EQ(DetectorConfig{}.encoderStages, 3);  // the configs of detectors v1-v4 name no stage count
+  // minDistanceM: one number for all categories, or an object by category (others stay 0).
+  EXPECT_EQ(detectorConfigFromJson({{"minDistanceM", 0.05}}, "x.json").minDistanceM[2], 0.05);
+  DetectorConfig m = detectorConfigFromJson({{"minDistanceM", {{"laptop", 0.2}, {"can", 0.06}}}}, "x.json");
+  EXPECT_EQ(m.minDistanceM[4], 0.2);
+  EXPECT_EQ(m.minDistanceM[3], 0.06);
+  EXPECT_EQ(m.minDistanceM[0], 0.0);
+  EXPECT_EQ(detectorConfigFromJson(detectorConfigToJson(m), "test").minDistanceM, m.minDistanceM);
+  EXPECT_THROW(detectorConfigFromJson({{"minDistanceM", {{"teapot", 0.1}}}}, "x.json"), dtf::InputError);
+  EXPECT_THROW(detectorConfigFromJson({{"minDistanceM", {{"mug", -1}}}}, "x.json"), dtf::InputError);
+  EXPECT_THROW(detectorConfigFromJson({{"minDistanceM", "far"}}, "x.json"), dtf::InputError);
   try {
     detectorConfigFromJson({{"scoreThreshold", 2}}, "x.json");
     FAIL();
