@@ -4,12 +4,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <locale>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/io/obj_file_check.h"
 
 namespace dtf::detail {
 
@@ -36,17 +36,6 @@ bool isFinite(const std::string& token, double& value) {
   char* end = nullptr;
   value = std::strtod(token.c_str(), &end);
   return !token.empty() && end == token.c_str() + token.size() && std::isfinite(value);
-}
-
-// What OpenMesh's OBJ reader makes of a number: `stream >> float` in the classic locale. A token
-// that fails there ("1e99", beyond float) makes it drop the whole line, so vertex numbering
-// shifts and later corners name vertices it never created (found by tests/fuzz/fuzz_mesh_obj.cpp:
-// an out-of-range write in Release, an assertion in the fuzz build).
-bool readsAsFloat(const std::string& token, float& value) {
-  std::istringstream in(token);
-  in.imbue(std::locale::classic());
-  in >> value;
-  return !in.fail() && (in >> std::ws).eof() && std::isfinite(value);
 }
 
 void checkPly(const fs::path& file, uintmax_t fileBytes) {
@@ -138,77 +127,6 @@ void checkPly(const fs::path& file, uintmax_t fileBytes) {
                                 " bytes of data, the file has " + std::to_string(fileBytes - headerBytes));
 }
 
-// OBJ face corners must name vertices that exist: OpenMesh's OBJ reader does not check the vertex
-// index of a corner that also has a normal ("f 1//1 2//1 4//1" with three vertices) and writes
-// past its arrays (found by tests/fuzz/fuzz_mesh_obj.cpp). Corners are "v", "v/t", "v//n" or
-// "v/t/n", 1-based, negative counting back from the last element so far; every index must name a
-// v, vt or vn line that OpenMesh reads (numbers within float range). Vertex colours, if any, in 0..1.
-void checkObj(const fs::path& file) {
-  const std::string where = file.string();
-  std::ifstream in(file, std::ios::binary);
-  std::string line;
-  struct Corner {
-    int line;
-    long long index[3];  // vertex, texture coordinate, normal: 1-based, 0 = absent
-  };
-  std::vector<Corner> corners;  // positive indices: checked once every element is counted
-  long long counts[3] = {0, 0, 0};  // v, vt, vn lines so far
-  const char* names[3] = {"vertex", "texture coordinate", "normal"};
-  const char* plurals[3] = {"vertices", "texture coordinates", "normals"};
-  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
-    std::istringstream f(line);
-    std::vector<std::string> t((std::istream_iterator<std::string>(f)), std::istream_iterator<std::string>());
-    if (t.empty()) continue;
-    const std::string at = where + ":" + std::to_string(lineNo);
-    float x = 0;
-    if (t[0] == "v") {
-      if (t.size() < 4 || !readsAsFloat(t[1], x) || !readsAsFloat(t[2], x) || !readsAsFloat(t[3], x))
-        throw InputError(at, "vertex line needs three finite numbers x y z (in float range)");
-      // "v x y z r g b": OpenMesh converts colours with (uchar)(c * 255 + 0.5), undefined
-      // behaviour outside 0..1 (found by tests/fuzz/fuzz_mesh_obj.cpp, UBSan).
-      for (size_t i = 4; i < t.size(); ++i)
-        if (!readsAsFloat(t[i], x) || x < 0 || x > 1)
-          throw InputError(at, "vertex colour '" + t[i] + "' is not a number in 0..1");
-      ++counts[0];
-    } else if (t[0] == "vt" || t[0] == "vn") {
-      const size_t needed = t[0] == "vn" ? 4 : 3;
-      if (t.size() < needed) throw InputError(at, "'" + t[0] + "' line needs " + std::to_string(needed - 1) + " numbers");
-      for (size_t i = 1; i < needed; ++i)
-        if (!readsAsFloat(t[i], x)) throw InputError(at, "'" + t[i] + "' is not a finite number (in float range)");
-      ++counts[t[0] == "vt" ? 1 : 2];
-    } else if (t[0] == "f") {
-      if (t.size() < 4) throw InputError(at, "face with fewer than 3 corners");
-      for (size_t i = 1; i < t.size(); ++i) {
-        Corner c{lineNo, {0, 0, 0}};
-        size_t start = 0;
-        for (int part = 0; part < 3 && start <= t[i].size(); ++part) {
-          const size_t slash = t[i].find('/', start);
-          const std::string index = t[i].substr(start, slash == std::string::npos ? std::string::npos : slash - start);
-          start = slash == std::string::npos ? t[i].size() + 1 : slash + 1;
-          if (index.empty()) {
-            if (part == 0) throw InputError(at, "face corner '" + t[i] + "' does not start with a vertex index");
-            continue;  // "v//n": no texture coordinate
-          }
-          char* end = nullptr;
-          const long long k = std::strtoll(index.c_str(), &end, 10);
-          if (end != index.c_str() + index.size())
-            throw InputError(at, "face corner '" + t[i] + (part == 0 ? "' does not start with a vertex index"
-                                                                     : "' holds '" + index + "', not a " + names[part] + " index"));
-          const long long resolved = k < 0 ? counts[part] + k + 1 : k;
-          if (k == 0 || resolved < 1) throw InputError(at, "face corner '" + t[i] + "' names no " + names[part]);
-          if (k > 0) c.index[part] = k;
-        }
-        corners.push_back(c);
-      }
-    }
-  }
-  for (const Corner& c : corners)
-    for (int part = 0; part < 3; ++part)
-      if (c.index[part] > counts[part])
-        throw InputError(where + ":" + std::to_string(c.line), "face names " + std::string(names[part]) + " " +
-                                                                  std::to_string(c.index[part]) + " but the file has " +
-                                                                  std::to_string(counts[part]) + " " + plurals[part]);
-}
 }  // namespace
 
 void checkMeshFileBeforeReading(const fs::path& file, const std::string& ext) {
@@ -219,7 +137,7 @@ void checkMeshFileBeforeReading(const fs::path& file, const std::string& ext) {
   if (ec) throw InputError(file.string(), "cannot be read: " + ec.message());
   if (bytes == 0) throw InputError(file.string(), "empty file (0 bytes)");
   if (ext == ".ply") checkPly(file, bytes);
-  if (ext == ".obj") checkObj(file);
+  if (ext == ".obj") checkObjBeforeReading(file);
 }
 
 void requireFiniteVertices(const std::vector<Eigen::Vector3f>& vertices, const std::filesystem::path& file) {

@@ -1,7 +1,7 @@
 // Checks made before handing a mesh file to OpenMesh, whose readers report few failures: a
 // missing or empty file, and for PLY a header that parses and, for binary PLY, enough bytes after
 // it for every element it declares (OpenMesh would otherwise read a truncated file as zeros); for
-// OBJ, vertex lines with x y z and face corners that name existing vertices.
+// OBJ, the rules of core/io/obj_file_check.h.
 #pragma once
 #include <Eigen/Core>
 #include <vector>

@@ -63,3 +63,43 @@ TEST(IoBadInputFuzzRegressions, ObjNumbersBeyondFloatAndMissingNormals) {
   dtf::test::writeAllBytes(d / "ok.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf 1/1/1 2/1/1 3/1/1\n");
   EXPECT_EQ(readTriangleMesh(d / "ok.obj").triangles.size(), 1u);
 }
+
+// fuzz_mesh_obj (CI run of 9277d2a, UBSan): OpenMesh's own "vc r g b" colour line goes through the
+// same unchecked byte cast as "v x y z r g b" ("vc 0 0444...4 1", 1e28).
+TEST(IoBadInputFuzzRegressions, ObjColourLineOutsideZeroToOne) {
+  const fs::path d = dtf::test::freshTestDir();
+  dtf::test::writeAllBytes(d / "vc.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvc 0 0" + std::string(28, '4') + " 1\nf 1 2 3\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "vc.obj"), "vc.obj:4", "vertex colour", "0..1");
+  dtf::test::writeAllBytes(d / "short.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvc 0.5\nf 1 2 3\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "short.obj"), "short.obj:4", "three numbers");
+  dtf::test::writeAllBytes(d / "ok.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvc 1 0 0\nvc 0 1 0\nvc 0 0 1\nf 1 2 3\n");
+  EXPECT_EQ(readTriangleMesh(d / "ok.obj").triangles.size(), 1u);
+}
+
+// OpenMesh skips a line that starts with "\v" or "\f" (white space it does not trim), so such a
+// vertex line makes no vertex; counting it would let a corner name a vertex that does not exist.
+TEST(IoBadInputFuzzRegressions, ObjLinesOpenMeshSkipsAreNotCounted) {
+  const fs::path d = dtf::test::freshTestDir();
+  dtf::test::writeAllBytes(d / "ff.obj", "v 0 0 0\nv 1 0 0\n\fv 0 1 0\nf 1 2 3\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "ff.obj"), "ff.obj:4", "vertex 3", "2 vertices");
+  dtf::test::writeAllBytes(d / "tabs.obj", "\t v 0 0 0\nv 1 0 0  \r\n  v 0 1 0\n\tf 1 2 3\n");
+  EXPECT_EQ(readTriangleMesh(d / "tabs.obj").triangles.size(), 1u);
+}
+
+// "mtllib": OpenMesh opens the named file beside the OBJ and casts each material's Kd to bytes
+// for the faces that use it; a device there would be read forever.
+TEST(IoBadInputFuzzRegressions, ObjMaterialLibraryIsChecked) {
+  const fs::path d = dtf::test::freshTestDir();
+  const std::string mesh = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+  dtf::test::writeAllBytes(d / "m.mtl", "newmtl red\nKd 1 0 0\n");
+  dtf::test::writeAllBytes(d / "ok.obj", mesh);
+  EXPECT_EQ(readTriangleMesh(d / "ok.obj").triangles.size(), 1u);
+  dtf::test::writeAllBytes(d / "m.mtl", "newmtl red\n\nKd 1 0 3e38\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "ok.obj"), (d / "m.mtl").string() + ":3", "diffuse colour '3e38'");
+  fs::remove(d / "m.mtl");
+  fs::create_directory(d / "m.mtl");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "ok.obj"), "ok.obj:1", "not a regular file");
+  // A library that does not exist: OpenMesh reads the mesh without materials, and so do we.
+  dtf::test::writeAllBytes(d / "none.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(readTriangleMesh(d / "none.obj").triangles.size(), 1u);
+}
