@@ -41,6 +41,7 @@ struct FieldArgs {
   std::string model, category, instance, code, interpolate, out, points, data, split = "test", from = "sdf";
   std::string device = "cpu", viewDir, outDir = "screenshots", pair;
   int resolution = 64, threads = 0, maxPerCategory = 0, repeats = 3;
+  std::vector<int> benchResolutions = {32, 64, 128};
   float t = 0.5f;
   bool dense = false;
 };
@@ -217,10 +218,29 @@ void runBenchMesh(const FieldArgs& a) {
     field::limitDenseLayerKernel(k);
     if (field::activeDenseLayerKernel() == k) kernels.push_back(k);
   }
-  std::cout << "evaluator        res   mode    ms       evaluations  triangles\n";
-  for (int res : {32, 64, 128})
-    for (bool sparse : {false, true})
+  // The template grid of the walk+grid mode (core/field/template_grid.h), built once with the
+  // best kernel: its cost is paid once per template code, not per mesh.
+  const auto g0 = std::chrono::steady_clock::now();
+  const auto grid = field::FieldEvaluator::buildTemplateGrid(weights, plain.code().templateCode, {}, threads);
+  std::cout << "template grid (128^3, for walk+grid): " << grid->networkEvaluations() << " evaluations, " << std::fixed
+            << std::setprecision(1) << std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - g0).count()
+            << " ms\n";
+  const field::FieldEvaluator plainWithGrid(weights, plain.code(), grid);
+  struct Mode {
+    const char* name;
+    bool sparse;
+    int walkLevels;
+    bool grid;
+  };
+  // dense, sparse (exact), then the viewer's speed-ups (plain evaluators only): the surface walk
+  // on the finest one or two levels, and the walk with T read from the grid.
+  const Mode modes[] = {{"dense", false, 0, false}, {"sparse", true, 0, false}, {"walk-1", true, 1, false},
+                        {"walk-2", true, 2, false}, {"walk+grid", true, 1, true}};
+  std::cout << "evaluator        res   mode         ms  evaluations  triangles\n";
+  for (int res : a.benchResolutions)
+    for (const Mode& mode : modes)
       for (int evaluator = -1; evaluator < static_cast<int>(kernels.size()); ++evaluator) {
+        if ((mode.walkLevels > 0 || mode.grid) && evaluator < 0) continue;
         if (evaluator >= 0) field::limitDenseLayerKernel(kernels[static_cast<size_t>(evaluator)]);
         std::vector<double> ms;
         MarchingCubesStats stats;
@@ -228,15 +248,16 @@ void runBenchMesh(const FieldArgs& a) {
         for (int r = 0; r < std::max(1, a.repeats); ++r) {
           stats = {};
           auto t0 = std::chrono::steady_clock::now();
-          TriangleMesh m = evaluator < 0 ? nets::extractFieldMesh(model, code, {res, sparse, 1.5f, true}, device, &stats)
-                                         : field::extractShapeMesh(plain, {res, sparse, 1.5f, threads, false}, &stats);
+          TriangleMesh m = evaluator < 0 ? nets::extractFieldMesh(model, code, {res, mode.sparse, 1.5f, true}, device, &stats)
+                                         : field::extractShapeMesh(mode.grid ? plainWithGrid : plain,
+                                                                   {res, mode.sparse, 1.5f, threads, false, mode.walkLevels}, &stats);
           ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
           tris = m.triangles.size();
         }
         const std::string name =
             evaluator < 0 ? "libtorch" : std::string("plain-") + field::denseLayerKernelName(kernels[static_cast<size_t>(evaluator)]);
-        std::cout << std::left << std::setw(15) << name << std::right << "  " << std::setw(4) << res << "  "
-                  << (sparse ? "sparse" : "dense ") << "  " << std::setw(8) << std::fixed << std::setprecision(1)
+        std::cout << std::left << std::setw(15) << name << std::right << "  " << std::setw(4) << res << "  " << std::left
+                  << std::setw(9) << mode.name << std::right << "  " << std::setw(8) << std::fixed << std::setprecision(1)
                   << median(ms) << "  " << std::setw(11) << stats.fieldEvaluations << "  " << tris << "\n";
       }
   field::limitDenseLayerKernel(field::DenseLayerKernel::Avx512);
@@ -357,7 +378,9 @@ void registerField(CLI::App& app) {
   CLI::App* bench = field->add_subcommand("bench-mesh", "time mesh extraction, 64^3 and 128^3, dense vs sparse");
   common(bench);
   bench->add_option("--category", a->category, "which category's first instance (default mug)");
-  bench->add_option("--repeats", a->repeats, "runs per setting (the best is reported)");
+  bench->add_option("--repeats", a->repeats, "runs per setting (the median is reported)");
+  bench->add_option("--resolutions", a->benchResolutions, "grid resolutions to time (default 32 64 128)")
+      ->check(CLI::Range(2, 512));
   bench->callback([a] { runBenchMesh(*a); });
 
   CLI::App* pics = field->add_subcommand("pictures", "templates, reconstructions, interpolation strip (PNG)");

@@ -15,7 +15,8 @@ bool sameCode(const field::ShapeCode& a, const field::ShapeCode& b) {
 }
 
 bool samePicture(const LiveShapeOptions& a, const LiveShapeOptions& b) {
-  return a.correspondenceColors == b.correspondenceColors && a.offsets == b.offsets && a.offsetStride == b.offsetStride &&
+  return a.correspondenceColors == b.correspondenceColors && a.templateGrid == b.templateGrid &&
+         a.walkSurface == b.walkSurface && a.offsets == b.offsets && a.offsetStride == b.offsetStride &&
          a.slice == b.slice && a.sliceZ == b.sliceZ && a.sliceResolution == b.sliceResolution &&
          a.fineResolution == b.fineResolution && a.coarseResolution == b.coarseResolution;
 }
@@ -40,11 +41,23 @@ bool LiveShape::update(const field::FieldWeights& weights, bool interacting) {
   const bool optionsChanged = !samePicture(options, built_);
   const bool refine = !interacting && meshResolution_ != options.fineResolution;
   if (!dirty_ && !optionsChanged && !refine) return false;
-  const field::FieldEvaluator field(weights, code_);
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
+  const bool wantGrid = options.templateGrid && code_.deformed;
+  if (!wantGrid || (grid_ && grid_->templateCode() != code_.templateCode)) grid_.reset();
+  if (wantGrid && !grid_ && previousTemplateCode_ == code_.templateCode) {
+    const auto t0 = std::chrono::steady_clock::now();
+    grid_ = field::FieldEvaluator::buildTemplateGrid(weights, code_.templateCode, {}, options.threads);
+    lastGridMs_ = since(t0);
+  }
+  previousTemplateCode_ = code_.templateCode;
+  usedGrid_ = grid_ != nullptr;
+  const field::FieldEvaluator field(weights, code_, grid_);
   const int resolution = interacting ? options.coarseResolution : options.fineResolution;
   const auto t0 = std::chrono::steady_clock::now();
-  mesh_ = field::extractShapeMesh(field, {resolution, true, 1.5f, options.threads, true});
-  lastMeshMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  mesh_ = field::extractShapeMesh(field, {resolution, true, 1.5f, options.threads, true, options.walkSurface ? 1 : 0});
+  lastMeshMs_ = since(t0);
   meshResolution_ = resolution;
   offsetEnds_.clear();
   if (options.correspondenceColors || options.offsets) {

@@ -9,6 +9,7 @@
 
 #include "core/field/field_weights.h"
 #include "core/field/shape_code.h"
+#include "core/field/template_grid.h"
 #include "core/geometry/triangle_mesh.h"
 
 namespace dtf::viewer {
@@ -23,6 +24,13 @@ struct LiveShapeOptions {
   bool slice = false;  // the SDF on the plane z = sliceZ (canonical frame), a grid of coloured points
   float sliceZ = 0.f;
   int sliceResolution = 96;
+  // Faster re-meshing of an edited deformation code (both on by default; the shape panels say so):
+  // T read from a 128^3 grid of the template (core/field/template_grid.h), built once the
+  // template code has stayed the same for two updates, so editing v or interpolating between
+  // instances of one category pays for it once and a cross-category blend never does; and the
+  // surface walk on the finest level (SparseMarchingCubesOptions::walkLevels).
+  bool templateGrid = true;
+  bool walkSurface = true;
 };
 
 class LiveShape {
@@ -43,6 +51,8 @@ class LiveShape {
   long version() const { return version_; }  // bumped on every visible change
   int meshResolution() const { return meshResolution_; }
   double lastMeshMs() const { return lastMeshMs_; }  // the extraction time of the current mesh
+  bool usedTemplateGrid() const { return usedGrid_; }  // whether the current mesh read T from the grid
+  double lastGridMs() const { return lastGridMs_; }     // the last template grid's build time (0: none built)
 
  private:
   field::ShapeCode code_;
@@ -55,6 +65,10 @@ class LiveShape {
   long version_ = 0;
   int meshResolution_ = 0;
   double lastMeshMs_ = 0;
+  std::shared_ptr<const field::TemplateGrid> grid_;
+  std::vector<float> previousTemplateCode_;  // of the last update: a grid is built when it repeats
+  bool usedGrid_ = false;
+  double lastGridMs_ = 0;
 };
 
 // Diverging colours for SDF values: blue inside, white on the surface, red outside, saturating at

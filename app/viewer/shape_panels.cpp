@@ -22,10 +22,21 @@ bool inputText(const char* label, std::string& text) {
   return changed;
 }
 
-void meshTiming(const LiveShape& shape) {
+// The re-mesh time and the two speed-ups (live_shape.h) with their switches.
+void meshTiming(LiveShape& shape) {
   if (shape.meshResolution() > 0)
-    ImGui::TextDisabled("mesh %d^3: %.0f ms, %zu triangles", shape.meshResolution(), shape.lastMeshMs(),
-                        shape.mesh().triangles.size());
+    ImGui::TextDisabled("mesh %d^3: %.0f ms, %zu triangles%s", shape.meshResolution(), shape.lastMeshMs(),
+                        shape.mesh().triangles.size(), shape.usedTemplateGrid() ? ", T from grid" : "");
+  ImGui::Checkbox("template grid", &shape.options.templateGrid);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Read T(p + o, g) from a 128^3 grid of the template (built once per template code%s):\n"
+                      "half the cost per point, interpolation error ~0.05 mesh cells.",
+                      shape.lastGridMs() > 0 ? (", last build " + std::to_string(static_cast<int>(shape.lastGridMs())) + " ms").c_str() : "");
+  ImGui::SameLine();
+  ImGui::Checkbox("surface walk", &shape.options.walkSurface);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Finest level by following the surface: ~40%% fewer evaluations;\n"
+                      "a piece not connected to the rest at that level can be missed.");
 }
 
 // Begins a panel that needs the field's weights; false (window already ended) when it is

@@ -1,6 +1,7 @@
 #include "core/field/field_evaluator.h"
 
 #include <algorithm>
+#include <thread>
 
 #include "core/common/error.h"
 
@@ -69,6 +70,25 @@ FieldEvaluator::FieldEvaluator(const FieldWeights& weights, const ShapeCode& cod
   if (code.deformed) deform_ = PreparedMlp(weights.deformNet, code.deformCode);
 }
 
+FieldEvaluator::FieldEvaluator(const FieldWeights& weights, const ShapeCode& code,
+                               std::shared_ptr<const TemplateGrid> templateGrid)
+    : FieldEvaluator(weights, code) {
+  if (templateGrid && templateGrid->templateCode() != code.templateCode)
+    throw InputError("shape code", "the template grid was built for another template code");
+  grid_ = std::move(templateGrid);
+}
+
+std::shared_ptr<const TemplateGrid> FieldEvaluator::buildTemplateGrid(const FieldWeights& weights,
+                                                                      const std::vector<float>& templateCode,
+                                                                      const TemplateGridOptions& options,
+                                                                      int threads) {
+  ShapeCode templateOnly;
+  templateOnly.templateCode = templateCode;
+  templateOnly.deformed = false;
+  const FieldEvaluator t(weights, templateOnly);
+  return std::make_shared<const TemplateGrid>(threadedField(t, threads), templateCode, options);
+}
+
 void FieldEvaluator::evaluateBlock(const std::vector<Eigen::Vector3f>& points, size_t begin, size_t end, float* sdf,
                                    Eigen::Vector3f* offsets, MlpScratch& scratch, std::vector<float>& block) const {
   const size_t n = end - begin, columns = padded(n);
@@ -86,6 +106,11 @@ void FieldEvaluator::evaluateBlock(const std::vector<Eigen::Vector3f>& points, s
   if (offsets)
     for (size_t i = 0; i < n; ++i) offsets[i] = {d[i], d[columns + i], d[2 * columns + i]};
   for (size_t a = 0; a < 3 * columns; ++a) block[a] += d[a];  // q = p + o
+  if (grid_) {
+    grid_->lookup(block.data(), columns, n, sdf);
+    for (size_t i = 0; i < n; ++i) sdf[i] += correction[i];
+    return;
+  }
   const float* s = template_.forward(block.data(), columns, scratch);
   for (size_t i = 0; i < n; ++i) sdf[i] = s[i] + correction[i];
 }
@@ -113,6 +138,36 @@ std::vector<Eigen::Vector3f> FieldEvaluator::templateCoordinates(const std::vect
 
 BatchedField FieldEvaluator::batched() const {
   return [this](const std::vector<Eigen::Vector3f>& pts, std::vector<float>& out) { sdf(pts, out); };
+}
+
+// Contiguous parts of each batch (the evaluator is read-only, so the parts share it).
+BatchedField threadedField(const FieldEvaluator& field, int threads) {
+  if (threads <= 1) return field.batched();
+  return [&field, threads](const std::vector<Eigen::Vector3f>& pts, std::vector<float>& out) {
+    out.resize(pts.size());
+    const size_t minPart = 2048;
+    const size_t parts = std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(1, pts.size() / minPart));
+    if (parts <= 1) {
+      field.sdf(pts, out);
+      return;
+    }
+    const size_t step = (pts.size() + parts - 1) / parts;
+    std::vector<std::thread> workers;
+    for (size_t p = 1; p < parts; ++p)
+      workers.emplace_back([&, p] {
+        const size_t b = p * step, e = std::min(pts.size(), b + step);
+        if (b >= e) return;
+        std::vector<Eigen::Vector3f> part(pts.begin() + static_cast<long>(b), pts.begin() + static_cast<long>(e));
+        std::vector<float> values;
+        field.sdf(part, values);
+        std::copy(values.begin(), values.end(), out.begin() + static_cast<long>(b));
+      });
+    std::vector<Eigen::Vector3f> first(pts.begin(), pts.begin() + static_cast<long>(std::min(step, pts.size())));
+    std::vector<float> values;
+    field.sdf(first, values);
+    std::copy(values.begin(), values.end(), out.begin());
+    for (auto& w : workers) w.join();
+  };
 }
 
 }  // namespace dtf::field

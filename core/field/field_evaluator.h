@@ -3,11 +3,13 @@
 // once, so a point costs only its coordinate's share of the first and skip layers.
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "core/field/dense_layer.h"
 #include "core/field/field_weights.h"
 #include "core/field/shape_code.h"
+#include "core/field/template_grid.h"
 #include "core/geometry/marching_cubes_grid.h"
 
 namespace dtf::field {
@@ -42,6 +44,18 @@ class FieldEvaluator {
  public:
   // Throws InputError when the code's lengths do not match the weights.
   FieldEvaluator(const FieldWeights& weights, const ShapeCode& code);
+  // The same reading T(p + o, g) from a grid of T for the code's template (template_grid.h)
+  // instead of the network: half the cost per point of a deformed code, at the grid's small
+  // interpolation error. Template-only codes still use the network. Throws InputError when the
+  // grid was built for another template code.
+  FieldEvaluator(const FieldWeights& weights, const ShapeCode& code, std::shared_ptr<const TemplateGrid> templateGrid);
+
+  // A grid of T for this template code: 2.4e5 to 4e5 network evaluations at 128^3 on the
+  // shipped field (0.4 to 0.7 s on one core). threads: the network split over that many.
+  static std::shared_ptr<const TemplateGrid> buildTemplateGrid(const FieldWeights& weights,
+                                                               const std::vector<float>& templateCode,
+                                                               const TemplateGridOptions& options = {},
+                                                               int threads = 1);
 
   // SDF of each point (resized to points.size()).
   void sdf(const std::vector<Eigen::Vector3f>& points, std::vector<float>& out) const;
@@ -57,6 +71,11 @@ class FieldEvaluator {
                      Eigen::Vector3f* offsets, MlpScratch& scratch, std::vector<float>& block) const;
   ShapeCode code_;
   PreparedMlp template_, deform_;
+  std::shared_ptr<const TemplateGrid> grid_;  // null: T from the network
 };
+
+// The field's batched callback with each batch split into `threads` parts evaluated
+// concurrently (the marching cubes' and the template grid's callback).
+BatchedField threadedField(const FieldEvaluator& field, int threads);
 
 }  // namespace dtf::field

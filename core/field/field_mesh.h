@@ -13,6 +13,7 @@ struct ShapeMeshOptions {
   float lipschitzBound = 1.5f;  // see SparseMarchingCubesOptions; the learned SDF is steeper than 1 in places
   int threads = 1;              // field evaluation split over this many threads
   bool normals = true;          // per-vertex normals for lit drawing
+  int walkLevels = 0;           // sparse only: SparseMarchingCubesOptions::walkLevels
 };
 
 TriangleMesh extractShapeMesh(const FieldEvaluator& field, const ShapeMeshOptions& options = {},

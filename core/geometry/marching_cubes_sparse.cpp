@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/geometry/marching_cubes_polygonizer.h"
 
@@ -76,6 +77,90 @@ class FieldCache {
   std::vector<Eigen::Vector3f> pendingPoints_;
 };
 
+// Cells by finest-grid lowest corner: a flat bitmap for grids up to FieldCache's limit, a hash set
+// above it.
+class CellSet {
+ public:
+  explicit CellSet(const MarchingCubesGrid& grid) : grid_(grid) {
+    if (grid.pointIndex(grid.resolution, grid.resolution, grid.resolution) < FieldCache::kFlatLimit)
+      flat_.assign(static_cast<size_t>(grid.pointIndex(grid.resolution, grid.resolution, grid.resolution)) + 1, 0);
+  }
+  // True when the cell was not in the set before.
+  bool insert(const Eigen::Vector3i& c) {
+    const int64_t key = grid_.pointIndex(c.x(), c.y(), c.z());
+    if (flat_.empty()) return set_.insert(key).second;
+    uint8_t& slot = flat_[static_cast<size_t>(key)];
+    const bool fresh = slot == 0;
+    slot = 1;
+    return fresh;
+  }
+
+ private:
+  MarchingCubesGrid grid_;
+  std::vector<uint8_t> flat_;
+  std::unordered_set<int64_t> set_;
+};
+
+// One level by walking the surface instead of splitting every cell the bound keeps. Start from
+// the children (size `step`) of the parent cells (size 2 * step) whose corners change sign, and
+// step to a face neighbour whenever the shared face's corners change sign (the polygonized
+// surface leaves a cell only through such faces), until no new cell is reached. So every
+// connected piece of surface that one of those start cells touches is found whole. Returns the
+// cells the surface crosses, which seed the next level.
+std::vector<Eigen::Vector3i> walkSurface(FieldCache& cache, const MarchingCubesGrid& grid, float iso,
+                                         const std::vector<Eigen::Vector3i>& parents, int step) {
+  auto cornerOf = [](const Eigen::Vector3i& c, int corner, int size) {
+    return Eigen::Vector3i(c.x() + size * (corner & 1), c.y() + size * ((corner >> 1) & 1), c.z() + size * ((corner >> 2) & 1));
+  };
+  auto insideMask = [&](const Eigen::Vector3i& c, int size) {
+    int inside = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3i p = cornerOf(c, corner, size);
+      inside |= (cache.value(p.x(), p.y(), p.z()) < iso ? 1 : 0) << corner;
+    }
+    return inside;
+  };
+  CellSet seen(grid);
+  std::vector<Eigen::Vector3i> frontier, surface;
+  for (const auto& c : parents) {
+    const int inside = insideMask(c, 2 * step);
+    if (inside == 0 || inside == 0xff) continue;
+    for (int child = 0; child < 8; ++child) {
+      const Eigen::Vector3i cell = cornerOf(c, child, step);
+      if (seen.insert(cell)) frontier.push_back(cell);
+    }
+  }
+  while (!frontier.empty()) {
+    for (const auto& c : frontier)
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3i p = cornerOf(c, corner, step);
+        cache.request(p.x(), p.y(), p.z());
+      }
+    cache.evaluatePending();
+    std::vector<Eigen::Vector3i> next;
+    for (const auto& c : frontier) {
+      const int inside = insideMask(c, step);
+      if (inside == 0 || inside == 0xff) continue;
+      surface.push_back(c);
+      // Corner bit a is the +axis-a side; the face on side `side` of axis a holds the corners
+      // whose bit a equals side.
+      for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+          int faceInside = 0;
+          for (int corner = 0; corner < 8; ++corner)
+            if (((corner >> axis) & 1) == side) faceInside += (inside >> corner) & 1;
+          if (faceInside == 0 || faceInside == 4) continue;
+          Eigen::Vector3i n = c;
+          n[axis] += side ? step : -step;
+          if (n[axis] < 0 || n[axis] + step > grid.resolution) continue;
+          if (seen.insert(n)) next.push_back(n);
+        }
+    }
+    frontier = std::move(next);
+  }
+  return surface;
+}
+
 }  // namespace
 
 TriangleMesh marchingCubesSparse(const BatchedField& field, const MarchingCubesGrid& grid,
@@ -107,7 +192,9 @@ TriangleMesh marchingCubesSparse(const BatchedField& field, const MarchingCubesG
   requestCorners(cells, step);
 
   float v[8];
-  while (step > 1) {
+  // The last walkLevels levels (at most all but the coarsest) are walked instead of split.
+  const int lastSplit = 1 << std::clamp(options.walkLevels, 0, levels);
+  while (step > lastSplit) {
     // Keep the cells the surface may cross, then split each into its 8 children.
     const float reach = options.lipschitzBound * std::sqrt(3.0f) * grid.cellSize() * static_cast<float>(step);
     std::vector<Eigen::Vector3i> children;
@@ -128,6 +215,8 @@ TriangleMesh marchingCubesSparse(const BatchedField& field, const MarchingCubesG
     step = half;
     requestCorners(cells, step);
   }
+
+  for (; step > 1; step /= 2) cells = walkSurface(cache, grid, options.isoLevel, cells, step / 2);
 
   // Same cell order as the dense loop (k, then j, then i), so vertex and triangle order match too.
   std::sort(cells.begin(), cells.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {

@@ -20,6 +20,11 @@ struct SparseMarchingCubesOptions {
   // can, and with an odd resolution it evaluates every point, like the dense variant).
   int minCoarseResolution = 8;
   size_t maxBatch = 1 << 16;  // most points per field call
+  // The finest walkLevels levels by walking the surface (walkSurface in the .cpp) instead of
+  // splitting every cell the bound keeps: on the learned fields 40% (one level) to 55% (two)
+  // fewer evaluations, but no longer exact: a piece of surface that is not connected, at that
+  // level's resolution, to a cell whose parent's corners change sign is missed. 0: exact.
+  int walkLevels = 0;
 };
 
 // Same output conventions as marchingCubesDense (and the same mesh for the same field).

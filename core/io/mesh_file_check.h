@@ -1,7 +1,6 @@
-// Checks made before handing a mesh file to OpenMesh, whose readers report few failures: a
-// missing or empty file, and for PLY a header that parses and, for binary PLY, enough bytes after
-// it for every element it declares (OpenMesh would otherwise read a truncated file as zeros); for
-// OBJ, the rules of core/io/obj_file_check.h.
+// Checks made before handing a mesh file to OpenMesh, whose readers trust the file: a missing,
+// empty or irregular file here, then the format's rules (core/io/ply_file_check.h,
+// core/io/obj_file_check.h).
 #pragma once
 #include <Eigen/Core>
 #include <vector>

@@ -42,6 +42,9 @@ TEST(CodeEditor, SlidersMoveTheCodeResetRestoresItAndTheMeshFollows) {
   const std::vector<float> v(w.deformCodes.row(mug).data(), w.deformCodes.row(mug).data() + w.deformCodes.cols());
   CodeEditor e;
   e.begin(w, Category::Mug, v, 3);
+  // The exact field first (the speed-ups are checked at the end).
+  e.shape.options.templateGrid = false;
+  e.shape.options.walkSurface = false;
   EXPECT_EQ(e.prediction(), 3);
   ASSERT_TRUE(e.shape.update(w, /*interacting=*/true));
   EXPECT_EQ(e.shape.meshResolution(), e.shape.options.coarseResolution);
@@ -62,6 +65,18 @@ TEST(CodeEditor, SlidersMoveTheCodeResetRestoresItAndTheMeshFollows) {
   // The same shape as meshing g + v directly.
   const TriangleMesh direct = field::extractShapeMesh(field::FieldEvaluator(w, field::instanceShape(w, mug)), {64, true, 1.5f, 1, true});
   EXPECT_EQ(e.shape.mesh().triangles, direct.triangles);
+  EXPECT_FALSE(e.shape.usedTemplateGrid());
+  // The speed-ups: the template grid is built once the template code has stayed the same for two
+  // updates, and the mesh is then the one of the grid and the surface walk.
+  e.shape.options.templateGrid = true;
+  e.shape.options.walkSurface = true;
+  ASSERT_TRUE(e.shape.update(w, false));
+  EXPECT_TRUE(e.shape.usedTemplateGrid());
+  EXPECT_GT(e.shape.lastGridMs(), 0);
+  const field::ShapeCode g = field::instanceShape(w, mug);
+  const TriangleMesh fast = field::extractShapeMesh(
+      field::FieldEvaluator(w, g, field::FieldEvaluator::buildTemplateGrid(w, g.templateCode)), {64, true, 1.5f, 1, true, 1});
+  EXPECT_EQ(e.shape.mesh().triangles, fast.triangles);
 }
 
 TEST(CodeEditor, AFreeShapeStartsAtTheCategorysMeanCode) {
@@ -85,6 +100,8 @@ TEST(Interpolation, EndpointsEqualTheTwoCodesMeshesAndBadNamesAreErrors) {
   const std::string b = w.instanceNames.at(static_cast<size_t>(w.instancesOf(Category::Mug).at(1)));
   ASSERT_TRUE(startInterpolation(state, a + "," + b + ",0"));
   EXPECT_EQ(state.viewMode, ViewMode::Shape);
+  state.interpolation.shape.options.templateGrid = false;  // the exact field, to compare with meshOf
+  state.interpolation.shape.options.walkSurface = false;
   auto meshOf = [&](const std::string& name) {
     return field::extractShapeMesh(field::FieldEvaluator(w, field::instanceShape(w, w.instanceIndex(name))), {64, true, 1.5f, 1, true});
   };

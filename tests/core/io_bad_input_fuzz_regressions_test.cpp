@@ -103,3 +103,29 @@ TEST(IoBadInputFuzzRegressions, ObjMaterialLibraryIsChecked) {
   dtf::test::writeAllBytes(d / "none.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(readTriangleMesh(d / "none.obj").triangles.size(), 1u);
 }
+
+// fuzz_mesh_ply (60 s run, session 7): in an ASCII PLY a colour byte of "6e23" made OpenMesh's
+// reader fail mid-vertex and read a face's list length from the broken stream, allocating
+// gigabytes. Every ASCII value is now checked against its declared type, token by token.
+TEST(IoBadInputFuzzRegressions, AsciiPlyValuesMustFitTheirTypes) {
+  const fs::path d = dtf::test::freshTestDir();
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                             "property uchar red\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  dtf::test::writeAllBytes(d / "ok.ply", header + "0 0 0 255\n1 0 0 0\n0 1 0 7\n3 0 1 2\n");
+  EXPECT_EQ(readTriangleMesh(d / "ok.ply").triangles.size(), 1u);
+  dtf::test::writeAllBytes(d / "byte.ply", header + "0 0 0 255\n1 0 0 " + std::string(24, '6') + "\n0 1 0 7\n3 0 1 2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "byte.ply"), "byte.ply: data line 2", "outside the range", "vertex 1, red");
+  dtf::test::writeAllBytes(d / "index.ply", header + "0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1.5 2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "index.ply"), "index.ply: data line 4", "'1.5' is not an integer");
+  dtf::test::writeAllBytes(d / "count.ply", header + "0 0 0 1\n1 0 0 1\n0 1 0 1\n300 0 1 2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "count.ply"), "count.ply: data line 4", "'300' is outside the range");
+  dtf::test::writeAllBytes(d / "short.ply", header + "0 0 0 1\n1 0 0 1\n0 1 0 1\n4 0 1 2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "short.ply"), "short.ply", "truncated", "face 0 of 1");
+  // Values may wrap lines (OpenMesh reads tokens, not lines); float colours must be in 0..1.
+  dtf::test::writeAllBytes(d / "wrapped.ply", header + "0 0\n0 255 1 0 0 0 0 1 0 7 3\n0 1 2\n");
+  EXPECT_EQ(readTriangleMesh(d / "wrapped.ply").triangles.size(), 1u);
+  std::string floatColour = header;
+  floatColour.replace(floatColour.find("uchar red"), 9, "float red");
+  dtf::test::writeAllBytes(d / "fcolour.ply", floatColour + "0 0 0 0.5\n1 0 0 1\n0 1 0 300\n3 0 1 2\n");
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "fcolour.ply"), "fcolour.ply: data line 3", "colour outside 0..1");
+}

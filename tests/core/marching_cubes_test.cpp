@@ -133,6 +133,42 @@ TEST(MarchingCubes, SparseGivesTheDenseSurfaceWithFarFewerEvaluations) {
   }
 }
 
+// Two spheres and a thin slab: separate pieces, and a wall thinner than the level-2 cells, so the
+// walk must start from every piece and reach the slab from where the coarse grid touches it.
+BatchedField piecesField() {
+  return [](const std::vector<Eigen::Vector3f>& pts, std::vector<float>& sdf) {
+    sdf.resize(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector3f& p = pts[i];
+      const float a = (p - Eigen::Vector3f(-0.2f, 0.1f, 0.05f)).norm() - 0.15f;
+      const float b = (p - Eigen::Vector3f(0.25f, -0.2f, 0.1f)).norm() - 0.08f;
+      const Eigen::Vector3f q = (p - Eigen::Vector3f(0.1f, 0.25f, -0.2f)).cwiseAbs() - Eigen::Vector3f(0.3f, 0.012f, 0.2f);
+      const float slab = q.cwiseMax(0.f).norm() + std::min(q.maxCoeff(), 0.f);
+      sdf[i] = std::min({a, b, slab});
+    }
+  };
+}
+
+TEST(MarchingCubes, SurfaceWalkGivesTheExactSparseMeshWithFewerEvaluations) {
+  for (int resolution : {32, 64, 128}) {
+    const MarchingCubesGrid grid{0.55f, resolution};
+    for (const auto& field : {sphereField(0.3f, {0.02f, 0.0f, -0.03f}), torusField(0.3f, 0.1f), piecesField()}) {
+      MarchingCubesStats exact, walked;
+      SparseMarchingCubesOptions options;
+      options.lipschitzBound = 1.5f;  // what the field's meshing uses
+      const TriangleMesh a = marchingCubesSparse(field, grid, options, &exact);
+      ASSERT_GT(a.triangles.size(), 100u);
+      for (int levels : {1, 2}) {
+        options.walkLevels = levels;
+        const TriangleMesh b = marchingCubesSparse(field, grid, options, &walked);
+        expectSameMesh(a, b);
+        EXPECT_EQ(exact.surfaceCells, walked.surfaceCells);
+        EXPECT_LT(walked.fieldEvaluations * 4, exact.fieldEvaluations * 3) << resolution << " " << levels;
+      }
+    }
+  }
+}
+
 TEST(MarchingCubes, OddResolutionAndBatchLimitsStillWork) {
   const MarchingCubesGrid grid{0.55f, 27};
   size_t largestBatch = 0;

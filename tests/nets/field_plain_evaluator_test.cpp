@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "core/common/error.h"
@@ -92,6 +93,47 @@ TEST(FieldPlainEvaluatorShippedModel, MeshEqualsTheLibtorchMeshAndThreadsDoNotCh
   ASSERT_EQ(two.triangles, one.triangles);
   for (size_t i = 0; i < one.vertices.size(); ++i) ASSERT_LT((one.vertices[i] - expected.vertices[i]).norm(), 1e-4f);
   EXPECT_EQ(two.normals.size(), two.vertices.size());
+}
+
+// Mean distance from every 4th vertex of a to the nearest vertex of b.
+double meanNearestVertexDistance(const TriangleMesh& a, const TriangleMesh& b) {
+  double sum = 0;
+  size_t count = 0;
+  for (size_t i = 0; i < a.vertices.size(); i += 4, ++count) {
+    float best = std::numeric_limits<float>::infinity();
+    for (const auto& q : b.vertices) best = std::min(best, (a.vertices[i] - q).squaredNorm());
+    sum += std::sqrt(best);
+  }
+  return count ? sum / count : 0;
+}
+
+// The viewer's two speed-ups (live_shape.h) on the shipped field, one instance per category at
+// 64^3: the surface walk gives the exact sparse mesh (measured: every triangle on 17 of 18
+// shapes, an 8-triangle speck lost on one), and T from the template grid moves the surface by a
+// small fraction of a cell (measured 0.02 to 0.08 cells on average).
+TEST(FieldPlainEvaluatorShippedModel, TheSurfaceWalkAndTheTemplateGridKeepTheMesh) {
+  const field::FieldWeights weights =
+      field::readFieldWeights(std::filesystem::path(DTF_SOURCE_DIR) / "assets/field/field.dtfw");
+  const float cell = 1.1f / 64;
+  for (Category c : kCategories) {
+    const field::ShapeCode code = field::instanceShape(weights, weights.instancesOf(c).at(0));
+    const field::FieldEvaluator exact(weights, code);
+    const TriangleMesh reference = field::extractShapeMesh(exact, {64, true, 1.5f, 1, false});
+    const TriangleMesh walked = field::extractShapeMesh(exact, {64, true, 1.5f, 1, false, 1});
+    EXPECT_NEAR(double(walked.triangles.size()), double(reference.triangles.size()), 0.01 * reference.triangles.size())
+        << categoryName(c);
+    const field::FieldEvaluator fast(weights, code, field::FieldEvaluator::buildTemplateGrid(weights, code.templateCode));
+    const TriangleMesh gridded = field::extractShapeMesh(fast, {64, true, 1.5f, 1, false, 1});
+    EXPECT_NEAR(double(gridded.triangles.size()), double(reference.triangles.size()), 0.05 * reference.triangles.size())
+        << categoryName(c);
+    EXPECT_LT(meanNearestVertexDistance(gridded, reference), 0.15 * cell) << categoryName(c);
+    EXPECT_LT(meanNearestVertexDistance(reference, gridded), 0.15 * cell) << categoryName(c);
+  }
+  // A grid is tied to its template code.
+  const field::ShapeCode mug = field::instanceShape(weights, weights.instancesOf(Category::Mug).at(0));
+  const auto bowlGrid = field::FieldEvaluator::buildTemplateGrid(
+      weights, field::categoryTemplate(weights, Category::Bowl).templateCode, {32, 0.7f, 1.5f});
+  EXPECT_THROW(field::FieldEvaluator(weights, mug, bowlGrid), InputError);
 }
 
 TEST_F(FieldPlainEvaluatorTest, ShapeCodeJsonRoundTripsAndChecksLengths) {
