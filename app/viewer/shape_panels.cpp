@@ -166,7 +166,7 @@ void InterpolationPanel::draw(ViewerState& state, bool* open) {
   ImGui::Checkbox("SDF slice", &o.slice);
   if (o.slice) ImGui::SliderFloat("slice z", &o.sliceZ, -0.5f, 0.5f, "%.2f");
   meshTiming(in.shape);
-  ImGui::TextDisabled("Colours: template x, y, z + 0.5 as red, green, blue:\nthe same part keeps its colour across shapes.");
+  ImGui::TextDisabled("Colours: template x, y, z + 0.5 as red, green,\nblue: the same part keeps its colour across\nshapes.");
   ImGui::End();
 }
 
