@@ -1,8 +1,10 @@
 #include "core/io/ply_file_check.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -122,6 +124,69 @@ void checkAsciiData(std::istream& in, const std::vector<PlyElement>& elements, c
       }
 }
 
+// One binary value of the type, as a double (false at the end of the file).
+bool readBinary(std::istream& in, const PlyType& type, bool bigEndian, double& value) {
+  unsigned char b[8];
+  if (!in.read(reinterpret_cast<char*>(b), type.bytes)) return false;
+  if (bigEndian) std::reverse(b, b + type.bytes);  // this reader runs on little-endian x86/ARM
+  switch (type.bytes) {
+    case 1: value = type.lowest < 0 ? double(static_cast<int8_t>(b[0])) : double(b[0]); return true;
+    case 2: {
+      uint16_t u;
+      std::memcpy(&u, b, 2);
+      value = type.lowest < 0 ? double(static_cast<int16_t>(u)) : double(u);
+      return true;
+    }
+    case 4: {
+      if (!type.integer) {
+        float f;
+        std::memcpy(&f, b, 4);
+        value = f;
+        return true;
+      }
+      uint32_t u;
+      std::memcpy(&u, b, 4);
+      value = type.lowest < 0 ? double(static_cast<int32_t>(u)) : double(u);
+      return true;
+    }
+    default: {
+      std::memcpy(&value, b, 8);
+      return true;
+    }
+  }
+}
+
+// Binary data is only walked when it holds float colours, the one binary value OpenMesh turns
+// into a byte without a range check (everything else reads as stored; non-finite coordinates are
+// refused after reading).
+void checkBinaryColours(std::istream& in, const std::vector<PlyElement>& elements, bool bigEndian, const std::string& where) {
+  bool floatColours = false;
+  for (const PlyElement& e : elements)
+    for (const PlyProperty& p : e.properties) floatColours |= !p.list && !p.value.integer && isColour(p.name);
+  if (!floatColours) return;
+  double v = 0;
+  for (const PlyElement& e : elements)
+    for (long long item = 0; item < e.count; ++item)
+      for (const PlyProperty& p : e.properties) {
+        auto read = [&](const PlyType& type) {
+          if (!readBinary(in, type, bigEndian, v))
+            throw InputError(where, "truncated: the data ends in " + e.name + " " + std::to_string(item) + " of " +
+                                        std::to_string(e.count));
+        };
+        if (!p.list) {
+          read(p.value);
+          if (!p.value.integer && isColour(p.name) && !(v >= 0 && v <= 1))
+            throw InputError(where, e.name + " " + std::to_string(item) + ": " + p.name + " " + std::to_string(v) +
+                                        " is a colour outside 0..1");
+          continue;
+        }
+        read(p.count);
+        if (v < 0) throw InputError(where, e.name + " " + std::to_string(item) + ": negative " + p.name + " count");
+        const long long n = static_cast<long long>(v);
+        for (long long k = 0; k < n; ++k) read(p.value);
+      }
+}
+
 }  // namespace
 
 void checkPlyBeforeReading(const fs::path& file, uintmax_t fileBytes) {
@@ -193,6 +258,7 @@ void checkPlyBeforeReading(const fs::path& file, uintmax_t fileBytes) {
   if (needed > static_cast<long double>(fileBytes - headerBytes))
     throw InputError(where, "truncated: the header declares at least " + std::to_string(static_cast<long long>(needed)) +
                                 " bytes of data, the file has " + std::to_string(fileBytes - headerBytes));
+  checkBinaryColours(in, elements, format == "binary_big_endian", where);
 }
 
 }  // namespace dtf::detail

@@ -3,7 +3,8 @@
 // (it would read a truncated file as zeros), and for ASCII PLY every value read the way OpenMesh
 // reads it, token by token in the header's element and property order, fitting its declared type
 // (a colour byte of "6e23" made OpenMesh read a list length from a failed stream and allocate
-// gigabytes: tests/fuzz/fuzz_mesh_ply.cpp).
+// gigabytes: tests/fuzz/fuzz_mesh_ply.cpp). Float colours, ASCII or binary, must lie in 0..1:
+// OpenMesh casts them to bytes unchecked.
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -129,3 +129,30 @@ TEST(IoBadInputFuzzRegressions, AsciiPlyValuesMustFitTheirTypes) {
   dtf::test::writeAllBytes(d / "fcolour.ply", floatColour + "0 0 0 0.5\n1 0 0 1\n0 1 0 300\n3 0 1 2\n");
   EXPECT_INPUT_ERROR(readTriangleMesh(d / "fcolour.ply"), "fcolour.ply: data line 3", "colour outside 0..1");
 }
+
+// The binary twin of the float-colour rule: OpenMesh casts float colours to bytes unchecked.
+TEST(IoBadInputFuzzRegressions, BinaryPlyFloatColoursMustBeInZeroToOne) {
+  const fs::path d = dtf::test::freshTestDir();
+  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nproperty float red\nproperty float green\nproperty float blue\n"
+                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  auto file = [&](float red) {
+    std::string bytes = header;
+    auto put = [&](const void* p, size_t n) { bytes.append(static_cast<const char*>(p), n); };
+    const float v[3][6] = {{0, 0, 0, red, 0, 0}, {1, 0, 0, 0, 1, 0}, {0, 1, 0, 0, 0, 1}};
+    put(v, sizeof v);
+    const unsigned char three = 3;
+    const int32_t corners[3] = {0, 1, 2};
+    put(&three, 1);
+    put(corners, sizeof corners);
+    return bytes;
+  };
+  dtf::test::writeAllBytes(d / "ok.ply", file(0.5f));
+  const TriangleMesh ok = readTriangleMesh(d / "ok.ply");
+  EXPECT_EQ(ok.triangles.size(), 1u);
+  ASSERT_EQ(ok.colors.size(), 3u);
+  dtf::test::writeAllBytes(d / "bright.ply", file(300.f));
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "bright.ply"), "bright.ply", "vertex 0: red 300", "outside 0..1");
+  dtf::test::writeAllBytes(d / "nan.ply", file(std::nanf("")));
+  EXPECT_INPUT_ERROR(readTriangleMesh(d / "nan.ply"), "nan.ply", "outside 0..1");
+}
