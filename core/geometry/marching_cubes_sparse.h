@@ -3,7 +3,8 @@
 // with |gradient| <= L (an exact SDF has L = 1) the surface can cross a cell only if every corner
 // has |sdf| <= L * (cell diagonal), so skipping the other cells loses nothing: the result is the
 // dense variant's mesh, triangle for triangle, at a fraction of the evaluations (what counts when
-// each one is a neural-network query).
+// each one is a neural-network query). Optionally the finest level follows the surface instead
+// (walkLevels below): fewer evaluations still, no longer a guarantee.
 #pragma once
 #include "core/geometry/marching_cubes_grid.h"
 #include "core/geometry/triangle_mesh.h"
