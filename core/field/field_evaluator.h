@@ -50,8 +50,8 @@ class FieldEvaluator {
   // grid was built for another template code.
   FieldEvaluator(const FieldWeights& weights, const ShapeCode& code, std::shared_ptr<const TemplateGrid> templateGrid);
 
-  // A grid of T for this template code: 2.4e5 to 4e5 network evaluations at 128^3 on the
-  // shipped field (0.4 to 0.7 s on one core). threads: the network split over that many.
+  // A grid of T for this template code: 2.3e5 to 4e5 network evaluations at 128^3 on the
+  // shipped field (0.5 to 1 s on one core). threads: the network split over that many.
   static std::shared_ptr<const TemplateGrid> buildTemplateGrid(const FieldWeights& weights,
                                                                const std::vector<float>& templateCode,
                                                                const TemplateGridOptions& options = {},

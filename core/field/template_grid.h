@@ -8,8 +8,9 @@
 // some level of a coarse-to-fine pass, like the sparse marching cubes) are network values;
 // elsewhere, where T is far from zero, the values are trilinear from the coarser level (the same
 // sign, roughly the same size). Between grid points the interpolation differs from the network
-// by the curvature of T over a cell: at 128 cells over [-0.7, 0.7] (0.011) about 1e-4, a small
-// fraction of a 64^3 mesh cell (measured: FieldMeshTemplateGrid tests, `dtf field bench-mesh`).
+// by the curvature of T over a cell (0.011 at 128 cells over [-0.7, 0.7]): on the shipped field a
+// 64^3 mesh moves by 0.02 to 0.08 of its cells on average (test
+// FieldPlainEvaluatorShippedModel.TheSurfaceWalkAndTheTemplateGridKeepTheMesh).
 #pragma once
 #include <Eigen/Core>
 #include <vector>
