@@ -52,7 +52,6 @@ bool LiveShape::update(const field::FieldWeights& weights, bool interacting) {
     lastGridMs_ = since(t0);
   }
   previousTemplateCode_ = code_.templateCode;
-  usedGrid_ = grid_ != nullptr;
   const field::FieldEvaluator field(weights, code_, grid_);
   const int resolution = interacting ? options.coarseResolution : options.fineResolution;
   const auto t0 = std::chrono::steady_clock::now();

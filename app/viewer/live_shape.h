@@ -51,7 +51,7 @@ class LiveShape {
   long version() const { return version_; }  // bumped on every visible change
   int meshResolution() const { return meshResolution_; }
   double lastMeshMs() const { return lastMeshMs_; }  // the extraction time of the current mesh
-  bool usedTemplateGrid() const { return usedGrid_; }  // whether the current mesh read T from the grid
+  bool usedTemplateGrid() const { return grid_ != nullptr; }  // whether the current mesh read T from the grid
   double lastGridMs() const { return lastGridMs_; }     // the last template grid's build time (0: none built)
 
  private:
@@ -67,7 +67,6 @@ class LiveShape {
   double lastMeshMs_ = 0;
   std::shared_ptr<const field::TemplateGrid> grid_;
   std::vector<float> previousTemplateCode_;  // of the last update: a grid is built when it repeats
-  bool usedGrid_ = false;
   double lastGridMs_ = 0;
 };
 

@@ -18,13 +18,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// OpenMesh's line model: trim " \t\r\n" at both ends, then skip empty lines, comments, and lines
-// that still start with other white space ("\v", "\f"). A skipped line creates nothing, so it
-// must not be counted here either (a "\fv 1 2 3" line counted as a vertex would let a corner name
-// a vertex OpenMesh never made).
+// OpenMesh's trim: " \t\r\n" only, at both ends.
+std::string trimmed(const std::string& text) {
+  const size_t start = text.find_first_not_of(" \t\r\n"), end = text.find_last_not_of(" \t\r\n");
+  return start == std::string::npos ? std::string() : text.substr(start, end - start + 1);
+}
+
+// OpenMesh's line model: trim, then skip empty lines, comments, and lines that still start with
+// other white space ("\v", "\f"). A skipped line creates nothing, so it must not be counted here
+// either (a "\fv 1 2 3" line counted as a vertex would let a corner name a vertex OpenMesh never
+// made).
 bool openMeshSkipsLine(std::string& line) {
-  const size_t start = line.find_first_not_of(" \t\r\n"), end = line.find_last_not_of(" \t\r\n");
-  line = start == std::string::npos ? std::string() : line.substr(start, end - start + 1);
+  line = trimmed(line);
   return line.empty() || line[0] == '#' || std::isspace(static_cast<unsigned char>(line[0]));
 }
 
@@ -54,9 +59,7 @@ void requireColour(const std::string& token, const std::string& at, const char* 
 // and uses each material's "Kd" as a face colour through the same byte cast. A device or FIFO
 // there ("mtllib ../../dev/zero") would never end, so only a regular file may be named.
 void checkMaterialLibrary(const fs::path& objFile, const std::string& line, const std::string& at) {
-  std::string name = line.substr(line.find("mtllib") + 6);
-  const size_t start = name.find_first_not_of(" \t\r\n"), end = name.find_last_not_of(" \t\r\n");
-  name = start == std::string::npos ? std::string() : name.substr(start, end - start + 1);
+  const std::string name = trimmed(line.substr(line.find("mtllib") + 6));
   const std::string obj = objFile.string();
   const size_t slash = obj.rfind('/');
   // c_str: OpenMesh opens the name as a C string, so it ends at the first NUL byte.
