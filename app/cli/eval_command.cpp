@@ -36,6 +36,9 @@ struct EvalArgs {
   std::string poseModel = "assets/pose", masks = "detector";
   int refine = 0;
   bool noChamfer = false;
+  std::string categoryCheck = "off";
+  float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
+  float categoryMinScore = nets::CategoryCheckOptions{}.minHeatmapScore;
 };
 
 nlohmann::json evalDetectorStage(const EvalArgs& a) {
@@ -90,6 +93,11 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(nets::DetectorModel::load(a.detectorModel, device));
   nets::PipelineEvalOptions o;
   o.pipeline.refineIterations = a.refine;
+  if (a.categoryCheck != "on" && a.categoryCheck != "off")
+    throw InputError("--category-check", "must be on or off, got '" + a.categoryCheck + "'");
+  o.pipeline.categoryCheck.enabled = a.categoryCheck == "on";
+  o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
+  o.pipeline.categoryCheck.minHeatmapScore = a.categoryMinScore;
   o.chamfer = !a.noChamfer;
   o.maxFrames = a.maxFrames;
   std::unique_ptr<nets::TrainingProgressBar> bar;
@@ -111,6 +119,9 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["split"] = a.split;
   j["masks"] = a.masks;
   j["refine_iterations"] = a.refine;
+  j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
+                         {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
+                         {"min_heatmap_score", o.pipeline.categoryCheck.minHeatmapScore}};
   j["pose_model"] = a.poseModel;
   j["field"] = fieldDir;
   j["detector"] = a.masks == "detector" ? a.detectorModel : "";
@@ -158,6 +169,16 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
   cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
   cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
+  cmd->add_option("--category-check", args->categoryCheck,
+                  "stage pipeline: on or off, a second opinion on the detector's category from the fit of each "
+                  "plausible category's template to the points")
+      ->capture_default_str();
+  cmd->add_option("--category-switch-ratio", args->categorySwitchRatio,
+                  "stage pipeline: switch when another category's fit residual is below this times the detector's")
+      ->capture_default_str();
+  cmd->add_option("--category-min-score", args->categoryMinScore,
+                  "stage pipeline: try only categories with at least this heatmap probability at the peak")
+      ->capture_default_str();
   cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
   cmd->callback([args] { runEval(*args); });

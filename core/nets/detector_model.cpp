@@ -44,7 +44,9 @@ std::vector<Detection> decodeDetections(const DetectorOutput& out, const Detecto
       return nearest ? focalPx * metres / (nearest * 1e-3) / cell : 0.0;
     };
   }
-  auto peaks = extractPeaks(torch::sigmoid(out.heatmapLogits[0]), po);
+  const torch::Tensor heat = torch::sigmoid(out.heatmapLogits[0]).to(torch::kCPU, torch::kFloat).contiguous();
+  auto peaks = extractPeaks(heat, po);
+  auto ha = heat.accessor<float, 3>();
 
   // Foreground at full resolution (bilinear), then one mask per peak.
   auto seg = out.segmentation()[0][0].to(torch::kCPU, torch::kFloat).contiguous();
@@ -68,6 +70,13 @@ std::vector<Detection> decodeDetections(const DetectorOutput& out, const Detecto
     d.centerPx = centers[k];
     for (int64_t c = 0; c < codes.size(0); ++c) d.code.push_back(ca[c][peaks[k].y][peaks[k].x]);
     d.mask = labels == static_cast<int>(k);
+    for (int64_t c = 0; c < heat.size(0); ++c) {
+      float best = 0;
+      for (int y = std::max(0, peaks[k].y - 1); y <= std::min<int>(heat.size(1) - 1, peaks[k].y + 1); ++y)
+        for (int x = std::max(0, peaks[k].x - 1); x <= std::min<int>(heat.size(2) - 1, peaks[k].x + 1); ++x)
+          best = std::max(best, ha[c][y][x]);
+      d.categoryScores.push_back(best);
+    }
     dets.push_back(std::move(d));
   }
   return dets;

@@ -21,6 +21,10 @@ struct Detection {
   float score = 0;
   cv::Point2d centerPx;     // the peak, in the frame's full-resolution pixels
   std::vector<float> code;  // V at the peak (the object's deformation code v)
+  // Every category's heatmap probability at the peak (kCategories order; the highest in the
+  // peak's 3x3 neighbourhood): what the category check (pipeline_category_check.h) may try.
+  // Empty for detections that do not come from the heatmap (ground-truth masks).
+  std::vector<float> categoryScores;
   cv::Mat mask;             // CV_8UC1 0/255 at the frame's full resolution (may be all zero)
 };
 

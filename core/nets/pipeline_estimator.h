@@ -12,6 +12,7 @@
 #include "core/nets/detector_model.h"
 #include "core/nets/field_model.h"
 #include "core/nets/field_query.h"
+#include "core/nets/pipeline_category_check.h"
 #include "core/nets/pose_network.h"
 #include "core/nets/refine_iterative.h"
 
@@ -23,6 +24,7 @@ struct PipelineOptions {
   int minPoints = 32;        // fewer valid depth points under a mask: the object is dropped
   bool trimMaskBleed = true; // drop masked points far from the object (pipeline_object_points.h)
   bool inferCode = false;    // replace the detector's v by auto-decoding the observed points
+  CategoryCheckOptions categoryCheck;  // a second opinion on the detector's category
   bool meshes = false;       // extract each object's mesh (canonical frame)
   FieldMeshOptions mesh;
 };
@@ -31,6 +33,7 @@ struct PipelineObject {
   Category category = Category::Bottle;
   float score = 0;
   int detection = -1;       // index into the detections
+  Category detectedCategory = Category::Bottle;  // the detector's, before the category check
   ObjectPose pose;
   std::vector<float> deformCode;  // v after refinement / inference
   int points = 0;           // valid depth points under the mask
@@ -46,7 +49,7 @@ struct PipelineDrop {
 
 // Per-stage wall times of one frame, milliseconds (sums over the frame's objects).
 struct PipelineTiming {
-  double detectorMs = 0, peaksMs = 0, poseMs = 0, codeMs = 0, meshMs = 0, refineMs = 0, totalMs = 0;
+  double detectorMs = 0, peaksMs = 0, categoryMs = 0, poseMs = 0, codeMs = 0, meshMs = 0, refineMs = 0, totalMs = 0;
   int objects = 0;
 };
 
