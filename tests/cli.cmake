@@ -17,6 +17,8 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --threads 100000)
   dtf_bad_input(boxes_without_pose "need the pose stage" $<TARGET_FILE:dtf> detect --no-pose --frame ${DTF_DEMO_FRAME}
                 --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --boxes ${DTF_BAD}/b.png --threads 1)
+  dtf_bad_input(category_check_unknown "--category-check" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --category-check maybe --threads 1)
   dtf_bad_input(mesh_resolution_zero "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model
                 --category mug --res 0 --out ${DTF_BAD}/m.glb --threads 1)
   dtf_bad_input(mesh_resolution_huge "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model

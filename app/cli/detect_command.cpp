@@ -40,6 +40,7 @@ struct DetectArgs {
   std::string poseModel = "assets/pose", fieldModel = "assets/field/model", meshes, boxes;
   int refine = 0;
   bool noPose = false;
+  std::string categoryCheck = "auto";
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
@@ -68,6 +69,8 @@ class OwnedPoseStage : public nets::DetectionStage {
   static nets::PipelineOptions options(const DetectArgs& a) {
     nets::PipelineOptions o;
     o.refineIterations = a.refine;
+    o.categoryCheck.enabled =
+        a.categoryCheck == "auto" ? nets::categoryCheckByDefault(a.refine) : a.categoryCheck == "on";
     return o;
   }
   nets::PoseNetwork pose_;
@@ -152,6 +155,12 @@ void registerDetect(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--field", args->fieldModel, "field model folder (codes, refinement, meshes)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
+      ->capture_default_str();
+  cmd->add_option("--category-check", args->categoryCheck,
+                  "auto (on with --refine), on or off: a second opinion on each detection's category from the fit "
+                  "of the plausible categories' shapes (about 70 ms per object; objects it renames keep the "
+                  "detector's in \"detected_category\")")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   cmd->add_option("--meshes", args->meshes, "write each object's mesh at its pose as DIR/RESULT_object_K.glb");
   cmd->add_option("--boxes", args->boxes, "write a PNG with predicted (red) and true (green, from PREFIX_gt.json) boxes");

@@ -36,7 +36,7 @@ struct EvalArgs {
   std::string poseModel = "assets/pose", masks = "detector";
   int refine = 0;
   bool noChamfer = false;
-  std::string categoryCheck = "off";
+  std::string categoryCheck = "auto";
   float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
   float categoryMinScore = nets::CategoryCheckOptions{}.minHeatmapScore;
 };
@@ -93,9 +93,10 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(nets::DetectorModel::load(a.detectorModel, device));
   nets::PipelineEvalOptions o;
   o.pipeline.refineIterations = a.refine;
-  if (a.categoryCheck != "on" && a.categoryCheck != "off")
-    throw InputError("--category-check", "must be on or off, got '" + a.categoryCheck + "'");
-  o.pipeline.categoryCheck.enabled = a.categoryCheck == "on";
+  if (a.categoryCheck != "auto" && a.categoryCheck != "on" && a.categoryCheck != "off")
+    throw InputError("--category-check", "must be auto, on or off, got '" + a.categoryCheck + "'");
+  o.pipeline.categoryCheck.enabled =
+      a.categoryCheck == "auto" ? nets::categoryCheckByDefault(a.refine) : a.categoryCheck == "on";
   o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
   o.pipeline.categoryCheck.minHeatmapScore = a.categoryMinScore;
   o.chamfer = !a.noChamfer;
@@ -170,7 +171,7 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
   cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
   cmd->add_option("--category-check", args->categoryCheck,
-                  "stage pipeline: on or off, a second opinion on the detector's category from the fit of each "
+                  "stage pipeline: auto (on with --refine), on or off: a second opinion on the detector's category from the fit of each "
                   "plausible category's template to the points")
       ->capture_default_str();
   cmd->add_option("--category-switch-ratio", args->categorySwitchRatio,

@@ -7,12 +7,15 @@
 // at the points (in its canonical frame) says how well it fits. A category that fits clearly
 // better than the detector's replaces it.
 //
-// Measured (session 8, `dtf eval --stage pipeline --category-check on|off`, clean test split,
-// 80 frames, one thread): IoU25 58.9 -> 64.8, IoU50 42.3 -> 44.7 (NOCS IoU50 58.9 -> 64.3),
-// 5°5cm 60.1 -> 59.6, 10°5cm 78.7 -> 77.8, at about 360 ms a frame (each hypothesis runs 21
-// shapes of its category over 256 points through the field). So it is off by default: the
-// pipeline's frame rate matters more to the tool; making it cheap (the plain evaluator, fewer
-// shapes) is the way to turning it on.
+// Measured (session 8, `dtf eval --stage pipeline --category-check on|off`, clean test split, one
+// thread; exact IoU, NOCS-code IoU50 in brackets):
+//   80 frames, no refinement: IoU50 42.3 -> 44.7 (58.9 -> 64.3), 5°5cm 60.1 -> 59.6,
+//     10°5cm 78.7 -> 77.8, for about 360 ms a frame (each hypothesis runs its category's 21
+//     shapes over 256 points through the field): more than the rest of the frame together;
+//   40 frames, 2 refinement iterations: IoU50 47.7 -> 51.5 (61.5 -> 68.3), 5°5cm 73.4 -> 73.1,
+//     10°5cm 82.4 -> 82.8, for 8% of the refined frame's time.
+// So by default it runs where refinement runs (categoryCheckByDefault); making it cheap (the
+// plain evaluator, fewer shapes) is the way to turning it on everywhere.
 #pragma once
 #include <vector>
 
@@ -42,6 +45,9 @@ struct CategoryCandidate {
   ObjectPose pose;      // the pose network's estimate under this category
   float residual = 0;   // mean clamped |SDF| of the template at the canonicalised points
 };
+
+// The default: on when the pipeline refines (refineIterations > 0), where it costs little.
+inline bool categoryCheckByDefault(int refineIterations) { return refineIterations > 0; }
 
 // The fit residual of the category's template g at the points under `pose` (mean clamped |SDF|).
 float templateFitResidual(FieldModel& field, Category category, const std::vector<Eigen::Vector3f>& points,

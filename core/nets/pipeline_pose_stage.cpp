@@ -14,11 +14,14 @@ nlohmann::json poseObjectJson(const PipelineObject& o) {
   nlohmann::json R = nlohmann::json::array();
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R.push_back(o.pose.R(r, c));
-  return {{"category", categoryName(o.category)},
-          {"score", o.score},
-          {"R", R},
-          {"t", {o.pose.t.x(), o.pose.t.y(), o.pose.t.z()}},
-          {"size", {o.pose.size.x(), o.pose.size.y(), o.pose.size.z()}}};
+  nlohmann::json j{{"category", categoryName(o.category)},
+                   {"score", o.score},
+                   {"R", R},
+                   {"t", {o.pose.t.x(), o.pose.t.y(), o.pose.t.z()}},
+                   {"size", {o.pose.size.x(), o.pose.size.y(), o.pose.size.z()}}};
+  // The category check replaced the detector's category: keep what the detector said.
+  if (o.detectedCategory != o.category) j["detected_category"] = categoryName(o.detectedCategory);
+  return j;
 }
 
 PoseStage::PoseStage(PoseNetwork& pose, FieldModel& field, PipelineOptions options, std::filesystem::path meshesDir,

@@ -57,3 +57,30 @@ TEST(PipelineDemo, DetectOnADemoFrameFindsTheTrueCategories) {
   EXPECT_GE(matched, 3);
   EXPECT_GE(5 * right, 2 * matched) << right << " of " << matched << " detections have the true category";
 }
+
+TEST(PipelineDemo, TheCategoryCheckRenamesOnlyWithTheDetectorsCategoryKept) {
+  const auto assets = std::filesystem::path(DTF_SOURCE_DIR) / "assets";
+  std::vector<std::string> frames = listNocsFrames(assets / "demo/clean");
+  ASSERT_FALSE(frames.empty());
+  torch::set_num_threads(1);
+  DetectorModel detector = DetectorModel::load(assets / "detector", torch::kCPU);
+  PoseNetwork pose = loadPoseModel(assets / "pose");
+  FieldModel field = loadFieldModel(assets / "field/model");
+  RgbdFrame frame = readNocsFrame(frames[0]);
+  std::vector<Detection> dets = detector.detect(frame.colorBgr, frame.depthMm);
+  for (const Detection& d : dets) EXPECT_EQ(d.categoryScores.size(), kCategories.size());
+  PipelineOptions checked;
+  checked.categoryCheck.enabled = true;
+  PipelineResult plain = estimateObjects(pose, field, frame, dets, {});
+  PipelineResult r = estimateObjects(pose, field, frame, dets, checked);
+  ASSERT_EQ(r.objects.size(), plain.objects.size());
+  for (size_t i = 0; i < r.objects.size(); ++i) {
+    const PipelineObject& o = r.objects[i];
+    EXPECT_EQ(o.detectedCategory, dets[o.detection].category);
+    if (o.category == o.detectedCategory) continue;
+    // A renamed object: a category the heatmap found plausible, v reset to its template's.
+    EXPECT_GE(dets[o.detection].categoryScores[categoryIndex(o.category)], checked.categoryCheck.minHeatmapScore);
+    for (float x : o.deformCode) EXPECT_EQ(x, 0.0f);
+    EXPECT_NEAR(o.pose.R.determinant(), 1.0, 1e-3);
+  }
+}
