@@ -69,8 +69,7 @@ class OwnedPoseStage : public nets::DetectionStage {
   static nets::PipelineOptions options(const DetectArgs& a) {
     nets::PipelineOptions o;
     o.refineIterations = a.refine;
-    o.categoryCheck.enabled =
-        a.categoryCheck == "auto" ? nets::categoryCheckByDefault(a.refine) : a.categoryCheck == "on";
+    o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine);
     return o;
   }
   nets::PoseNetwork pose_;

@@ -93,10 +93,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(nets::DetectorModel::load(a.detectorModel, device));
   nets::PipelineEvalOptions o;
   o.pipeline.refineIterations = a.refine;
-  if (a.categoryCheck != "auto" && a.categoryCheck != "on" && a.categoryCheck != "off")
-    throw InputError("--category-check", "must be auto, on or off, got '" + a.categoryCheck + "'");
-  o.pipeline.categoryCheck.enabled =
-      a.categoryCheck == "auto" ? nets::categoryCheckByDefault(a.refine) : a.categoryCheck == "on";
+  o.pipeline.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine);
   o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
   o.pipeline.categoryCheck.minHeatmapScore = a.categoryMinScore;
   o.chamfer = !a.noChamfer;
@@ -171,8 +168,8 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
   cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
   cmd->add_option("--category-check", args->categoryCheck,
-                  "stage pipeline: auto (on with --refine), on or off: a second opinion on the detector's category from the fit of each "
-                  "plausible category's template to the points")
+                  "stage pipeline: auto (on with --refine), on or off: a second opinion on the detector's category "
+                  "from the fit of each plausible category's shapes to the points")
       ->capture_default_str();
   cmd->add_option("--category-switch-ratio", args->categorySwitchRatio,
                   "stage pipeline: switch when another category's fit residual is below this times the detector's")

@@ -86,7 +86,7 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
     const auto t1 = std::chrono::steady_clock::now();
     nets::PipelineOptions options;
     options.refineIterations = refineIterations;
-    options.categoryCheck.enabled = nets::categoryCheckByDefault(refineIterations);
+    options.categoryCheck.enabled = nets::categoryCheckEnabled("auto", refineIterations);
     // Boxes first: the viewer meshes the objects itself afterwards, one per frame, with the
     // libtorch-free evaluator (shape_actions.h), so the boxes are on screen without waiting.
     options.meshes = false;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/common/error.h"
+
 namespace dtf::nets {
 namespace {
 // The visible part of an object spans at least a fifth of its box diagonal and at most the
@@ -10,7 +12,7 @@ constexpr float kMinCanonicalExtent = 0.2f, kMaxCanonicalExtent = 1.6f;
 constexpr size_t kResidualPoints = 256;
 }  // namespace
 
-float templateFitResidual(FieldModel& field, Category category, const std::vector<Eigen::Vector3f>& points,
+float shapeFitResidual(FieldModel& field, Category category, const std::vector<Eigen::Vector3f>& points,
                           const ObjectPose& pose, float clamp) {
   if (points.empty()) return clamp;
   torch::NoGradGuard noGrad;
@@ -47,6 +49,12 @@ float templateFitResidual(FieldModel& field, Category category, const std::vecto
   return perShape.min().item<float>();
 }
 
+bool categoryCheckEnabled(const std::string& mode, int refineIterations, const std::string& option) {
+  if (mode == "auto") return refineIterations > 0;
+  if (mode == "on" || mode == "off") return mode == "on";
+  throw InputError(option, "must be auto, on or off, got '" + mode + "'");
+}
+
 std::vector<Category> categoriesToTry(Category detected, const std::vector<float>& categoryScores,
                                       const CategoryCheckOptions& options) {
   std::vector<Category> out{detected};
@@ -78,7 +86,7 @@ std::vector<std::vector<CategoryCandidate>> fitCategoryCandidates(PoseNetwork& p
   for (size_t i = 0; i < queries.size(); ++i)
     for (Category c : tries[i]) {
       CategoryCandidate cand{c, poses[h++], 0.0f};
-      cand.residual = templateFitResidual(field, c, queries[i].points, cand.pose, options.residualClamp);
+      cand.residual = shapeFitResidual(field, c, queries[i].points, cand.pose, options.residualClamp);
       out[i].push_back(cand);
     }
   return out;

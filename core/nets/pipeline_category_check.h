@@ -3,9 +3,9 @@
 // bottle, a laptop's lid as a camera): in session 6, 63 of 300 test objects had a peak on them
 // of the wrong category. The points under the mask hold what the image patch does not: the
 // object's whole metric shape. So for each category the heatmap also found plausible at the
-// peak, the pose network places that category's template on the points, and the template's SDF
-// at the points (in its canonical frame) says how well it fits. A category that fits clearly
-// better than the detector's replaces it.
+// peak, the pose network places that category on the points, and the SDF of the best of the
+// category's shapes (its template and its training instances) at the points, in that canonical
+// frame, says how well it fits. A category that fits clearly better than the detector's replaces it.
 //
 // Measured (session 8, `dtf eval --stage pipeline --category-check on|off`, clean test split, one
 // thread; exact IoU, NOCS-code IoU50 in brackets):
@@ -14,9 +14,10 @@
 //     shapes over 256 points through the field): more than the rest of the frame together;
 //   40 frames, 2 refinement iterations: IoU50 47.7 -> 51.5 (61.5 -> 68.3), 5°5cm 73.4 -> 73.1,
 //     10°5cm 82.4 -> 82.8, for 8% of the refined frame's time.
-// So by default it runs where refinement runs (categoryCheckByDefault); making it cheap (the
+// So by default ("auto") it runs where refinement runs; making it cheap (the
 // plain evaluator, fewer shapes) is the way to turning it on everywhere.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "core/common/category.h"
@@ -43,14 +44,17 @@ struct CategoryCheckOptions {
 struct CategoryCandidate {
   Category category = Category::Bottle;
   ObjectPose pose;      // the pose network's estimate under this category
-  float residual = 0;   // mean clamped |SDF| of the template at the canonicalised points
+  float residual = 0;   // shapeFitResidual under that pose
 };
 
-// The default: on when the pipeline refines (refineIterations > 0), where it costs little.
-inline bool categoryCheckByDefault(int refineIterations) { return refineIterations > 0; }
+// Whether the check runs, from a command-line mode: "on", "off", or "auto" (on when the pipeline
+// refines, where it costs little). Throws InputError naming `option` for any other mode.
+bool categoryCheckEnabled(const std::string& mode, int refineIterations, const std::string& option = "--category-check");
 
-// The fit residual of the category's template g at the points under `pose` (mean clamped |SDF|).
-float templateFitResidual(FieldModel& field, Category category, const std::vector<Eigen::Vector3f>& points,
+// How well the category's shapes explain the points under `pose`: the mean clamped |SDF| at (up
+// to 256 of) the canonicalised points, for the best of the template g (v = 0) and the category's
+// training codes v. `clamp` for a pose that squeezes or spreads the points implausibly.
+float shapeFitResidual(FieldModel& field, Category category, const std::vector<Eigen::Vector3f>& points,
                           const ObjectPose& pose, float clamp);
 
 // The categories the check tries for a detection: the detector's own first, then every other

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 
+#include "core/common/error.h"
 #include "core/nets/field_model_io.h"
 #include "core/nets/field_query.h"
 #include "core/nets/pipeline_category_check.h"
@@ -24,6 +25,14 @@ TEST(CategoryCheck, TriesTheDetectorsCategoryFirstThenThePlausibleOthers) {
   EXPECT_EQ(categoriesToTry(Category::Can, {}, o), std::vector<Category>{Category::Can});
   o.enabled = false;
   EXPECT_EQ(categoriesToTry(Category::Can, scores, o), std::vector<Category>{Category::Can});
+}
+
+TEST(CategoryCheck, AutoRunsItOnlyWithRefinementAndOtherModesAreRejected) {
+  EXPECT_FALSE(categoryCheckEnabled("auto", 0));
+  EXPECT_TRUE(categoryCheckEnabled("auto", 2));
+  EXPECT_TRUE(categoryCheckEnabled("on", 0));
+  EXPECT_FALSE(categoryCheckEnabled("off", 2));
+  EXPECT_THROW(categoryCheckEnabled("maybe", 0), InputError);
 }
 
 TEST(CategoryCheck, SwitchesOnlyWhenAnotherCategoryFitsClearlyBetter) {
@@ -56,10 +65,10 @@ TEST(CategoryCheckShippedField, TheResidualIsSmallOnlyForTheRightShapeAtItsPose)
   for (size_t i = 0; i < mesh.vertices.size(); i += 3)
     points.push_back((pose.R * (pose.scale() * mesh.vertices[i].cast<double>()) + pose.t).cast<float>());
   const float clamp = 0.05f;
-  const float right = templateFitResidual(field, Category::Bottle, points, pose, clamp);
+  const float right = shapeFitResidual(field, Category::Bottle, points, pose, clamp);
   EXPECT_LT(right, 0.005f);  // the instance is one of the bottle shapes the residual tries
   ObjectPose moved = pose;
   moved.t += pose.R * Eigen::Vector3d(0, 0.25 * pose.scale(), 0);
-  EXPECT_GT(templateFitResidual(field, Category::Bottle, points, moved, clamp), 4 * right);
-  EXPECT_GT(templateFitResidual(field, Category::Laptop, points, pose, clamp), 4 * right);
+  EXPECT_GT(shapeFitResidual(field, Category::Bottle, points, moved, clamp), 4 * right);
+  EXPECT_GT(shapeFitResidual(field, Category::Laptop, points, pose, clamp), 4 * right);
 }

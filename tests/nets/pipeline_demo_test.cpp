@@ -16,20 +16,41 @@
 using namespace dtf;
 using namespace dtf::nets;
 
-TEST(PipelineDemo, DetectOnADemoFrameFindsTheTrueCategories) {
-  const std::filesystem::path root(DTF_SOURCE_DIR);
-  const auto assets = root / "assets";
-  // The shipped models and demo frames are part of the repository: their absence is a failure.
-  ASSERT_TRUE(std::filesystem::exists(assets / "pose/pose_manifest.json"));
-  ASSERT_TRUE(std::filesystem::exists(assets / "field/model/manifest.json"));
-  ASSERT_TRUE(std::filesystem::exists(assets / "detector/detector.pt"));
-  std::vector<std::string> frames = listNocsFrames(assets / "demo/clean");
-  ASSERT_FALSE(frames.empty());
-  torch::set_num_threads(1);
-  DetectorModel detector = DetectorModel::load(assets / "detector", torch::kCPU);
-  PoseNetwork pose = loadPoseModel(assets / "pose");
-  FieldModel field = loadFieldModel(assets / "field/model");
-  RgbdFrame frame = readNocsFrame(frames[0]);
+namespace {
+// The shipped models (part of the repository: their absence is a failure) and the first demo frame.
+class PipelineDemo : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    torch::set_num_threads(1);
+    const auto assets = std::filesystem::path(DTF_SOURCE_DIR) / "assets";
+    if (!std::filesystem::exists(assets / "pose/pose_manifest.json") ||
+        !std::filesystem::exists(assets / "field/model/manifest.json") ||
+        !std::filesystem::exists(assets / "detector/detector.pt"))
+      return;
+    std::vector<std::string> frames = listNocsFrames(assets / "demo/clean");
+    if (frames.empty()) return;
+    models_ = new Models{DetectorModel::load(assets / "detector", torch::kCPU), loadPoseModel(assets / "pose"),
+                         loadFieldModel(assets / "field/model"), readNocsFrame(frames[0])};
+  }
+  static void TearDownTestSuite() {
+    delete models_;
+    models_ = nullptr;
+  }
+  void SetUp() override { ASSERT_NE(models_, nullptr) << "the shipped models or demo frames are missing"; }
+
+  struct Models {
+    DetectorModel detector;
+    PoseNetwork pose;
+    FieldModel field;
+    RgbdFrame frame;
+  };
+  static Models* models_;
+};
+PipelineDemo::Models* PipelineDemo::models_ = nullptr;
+}  // namespace
+
+TEST_F(PipelineDemo, DetectOnADemoFrameFindsTheTrueCategories) {
+  auto& [detector, pose, field, frame] = *models_;
   ASSERT_TRUE(frame.gt.has_value());
   std::vector<Detection> dets = detector.detect(frame.colorBgr, frame.depthMm);
   PipelineResult r = estimateObjects(pose, field, frame, dets, {});
@@ -58,15 +79,8 @@ TEST(PipelineDemo, DetectOnADemoFrameFindsTheTrueCategories) {
   EXPECT_GE(5 * right, 2 * matched) << right << " of " << matched << " detections have the true category";
 }
 
-TEST(PipelineDemo, TheCategoryCheckRenamesOnlyWithTheDetectorsCategoryKept) {
-  const auto assets = std::filesystem::path(DTF_SOURCE_DIR) / "assets";
-  std::vector<std::string> frames = listNocsFrames(assets / "demo/clean");
-  ASSERT_FALSE(frames.empty());
-  torch::set_num_threads(1);
-  DetectorModel detector = DetectorModel::load(assets / "detector", torch::kCPU);
-  PoseNetwork pose = loadPoseModel(assets / "pose");
-  FieldModel field = loadFieldModel(assets / "field/model");
-  RgbdFrame frame = readNocsFrame(frames[0]);
+TEST_F(PipelineDemo, TheCategoryCheckRenamesOnlyWithTheDetectorsCategoryKept) {
+  auto& [detector, pose, field, frame] = *models_;
   std::vector<Detection> dets = detector.detect(frame.colorBgr, frame.depthMm);
   for (const Detection& d : dets) EXPECT_EQ(d.categoryScores.size(), kCategories.size());
   PipelineOptions checked;
