@@ -40,3 +40,16 @@ if(TARGET dtf_core_tests)
                    $<TARGET_FILE:dtf_core_tests>)
   set_tests_properties(core.read_only_folders_unprivileged PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "SKIPPED ]")
 endif()
+
+if(TARGET dtf)
+  # `dtf bench` end to end with the category check on the demo frames: the command runs and
+  # reports the check's stage (its timings are printed, never asserted).
+  add_test(NAME cli.bench_end_to_end_with_category_check
+           COMMAND $<TARGET_FILE:dtf> bench --frames ${PROJECT_SOURCE_DIR}/assets/demo/clean --end-to-end-only
+                   --category-check on --repeats 1 --threads 1
+                   --detector ${PROJECT_SOURCE_DIR}/assets/detector --pose ${PROJECT_SOURCE_DIR}/assets/pose
+                   --field ${PROJECT_SOURCE_DIR}/assets/field/model)
+  set_tests_properties(cli.bench_end_to_end_with_category_check PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
+                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*category check [0-9.]+ ms/frame")
+endif()

@@ -1,10 +1,10 @@
-// `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N]`: how fast
+// `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]`: how fast
 // the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
 // runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
 // FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
 // time them per object. Medians over all runs. BENCH.json:
 //   {"fps_end_to_end":, "stages_ms": {"detector", "peaks", "pose_per_object", "code_inference_per_object",
-//    "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
+//    "category_check" (per frame, 0 unless --category-check on), "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -28,6 +28,8 @@ struct BenchArgs {
   std::string frames = "assets/demo", out, detector = "assets/detector", pose = "assets/pose", field = "assets/field/model",
               device = "cpu";
   int repeats = 5, refine = 2, threads = 0;
+  std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
+  bool endToEndOnly = false;           // skip the optional stages' pass (it takes minutes)
 };
 
 double median(std::vector<double> v) {
@@ -54,6 +56,7 @@ std::vector<std::string> framesToBenchmark(const std::string& folder) {
 }
 
 void runBench(const BenchArgs& a) {
+  const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0);  // a bad mode fails before the models load
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
@@ -61,9 +64,11 @@ void runBench(const BenchArgs& a) {
   nets::FieldModel field = nets::loadFieldModel(a.field, device);
   std::vector<std::string> prefixes = framesToBenchmark(a.frames);
 
-  std::vector<double> det, peaks, posePerObject, endToEnd, refine, code, mesh;
+  std::vector<double> det, peaks, posePerObject, check, endToEnd, refine, code, mesh;
   int width = 0, height = 0, objects = 0;
   nets::PipelineOptions plain;
+  plain.categoryCheck.enabled = categoryCheck;
+  if (plain.categoryCheck.enabled) plain.categoryCheck.shapes = nets::categoryShapeSet(field);
   nets::PipelineOptions full;
   full.refineIterations = a.refine;
   full.inferCode = true;
@@ -79,10 +84,12 @@ void runBench(const BenchArgs& a) {
       endToEnd.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       det.push_back(res.timing.detectorMs);
       peaks.push_back(res.timing.peaksMs);
+      check.push_back(res.timing.categoryMs);
+      if (r == 0) objects += res.timing.objects;
       if (res.timing.objects > 0) posePerObject.push_back(res.timing.poseMs / res.timing.objects);
     }
+    if (a.endToEndOnly) continue;
     nets::PipelineResult res = nets::runPipeline(detector, pose, field, frame, full);
-    objects += res.timing.objects;
     if (res.timing.objects > 0) {
       refine.push_back(res.timing.refineMs / res.timing.objects);
       code.push_back(res.timing.codeMs / res.timing.objects);
@@ -95,11 +102,13 @@ void runBench(const BenchArgs& a) {
                        {{"detector", median(det)},
                         {"peaks", median(peaks)},
                         {"pose_per_object", median(posePerObject)},
+                        {"category_check", median(check)},
                         {"code_inference_per_object", median(code)},
                         {"mesh_extraction_per_object", median(mesh)},
                         {"refinement_per_object", median(refine)},
                         {"end_to_end", e2e}}},
                       {"refine_iterations", a.refine},
+                      {"category_check", plain.categoryCheck.enabled},
                       {"threads", torch::get_num_threads()},
                       {"device", a.device},
                       {"resolution", {width, height}},
@@ -111,8 +120,12 @@ void runBench(const BenchArgs& a) {
             << j["fps_end_to_end"].get<double>() << " FPS at " << width << "x" << height << ", " << torch::get_num_threads()
             << " thread(s)\n"
             << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms, pose " << median(posePerObject)
-            << " ms/object\n  optional: refinement (" << a.refine << " it.) " << median(refine) << " ms/object, code inference "
-            << median(code) << " ms/object, mesh extraction " << median(mesh) << " ms/object\n";
+            << " ms/object";
+  if (plain.categoryCheck.enabled) std::cout << ", category check " << median(check) << " ms/frame";
+  std::cout << "\n";
+  if (!a.endToEndOnly)
+    std::cout << "  optional: refinement (" << a.refine << " it.) " << median(refine) << " ms/object, code inference "
+              << median(code) << " ms/object, mesh extraction " << median(mesh) << " ms/object\n";
   if (!a.out.empty()) {
     writeBytesAtomically(a.out, j.dump(2) + "\n");
     std::cout << "written " << a.out << "\n";
@@ -126,6 +139,11 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--out", args->out, "BENCH.json");
   cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
+  cmd->add_flag("--end-to-end-only", args->endToEndOnly,
+               "time only the end-to-end runs (no refinement, code inference or meshes)");
+  cmd->add_option("--category-check", args->categoryCheck,
+                  "auto, on or off: the category check in the end-to-end runs (auto: off, as they do not refine)")
+      ->capture_default_str();
   cmd->add_option("--detector", args->detector, "detector model folder")->capture_default_str();
   cmd->add_option("--pose", args->pose, "pose model folder")->capture_default_str();
   cmd->add_option("--field", args->field, "field model folder")->capture_default_str();

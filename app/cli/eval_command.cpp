@@ -35,6 +35,7 @@ struct EvalArgs {
   // The full pipeline (issue 7).
   std::string poseModel = "assets/pose", masks = "detector";
   int refine = 0;
+  int refineSteps = nets::SdfAlignmentOptions{}.steps, refinePoints = nets::SdfAlignmentOptions{}.maxPoints;
   bool noChamfer = false;
   std::string categoryCheck = "auto";
   float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
@@ -93,9 +94,12 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(nets::DetectorModel::load(a.detectorModel, device));
   nets::PipelineEvalOptions o;
   o.pipeline.refineIterations = a.refine;
+  o.pipeline.refine.alignment.steps = a.refineSteps;
+  o.pipeline.refine.alignment.maxPoints = a.refinePoints;
   o.pipeline.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine);
   o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
   o.pipeline.categoryCheck.minHeatmapScore = a.categoryMinScore;
+  if (o.pipeline.categoryCheck.enabled) o.pipeline.categoryCheck.shapes = nets::categoryShapeSet(field);
   o.chamfer = !a.noChamfer;
   o.maxFrames = a.maxFrames;
   std::unique_ptr<nets::TrainingProgressBar> bar;
@@ -117,6 +121,8 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["split"] = a.split;
   j["masks"] = a.masks;
   j["refine_iterations"] = a.refine;
+  j["refine_steps"] = a.refineSteps;
+  j["refine_points"] = a.refinePoints;
   j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
                          {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
                          {"min_heatmap_score", o.pipeline.categoryCheck.minHeatmapScore}};
@@ -165,6 +171,12 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--max-frames", args->maxFrames, "evaluate only the first N frames (0 = all)")->capture_default_str();
   cmd->add_option("--pose", args->poseModel, "pose model folder (stage pipeline)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
+  cmd->add_option("--refine-steps", args->refineSteps, "stage pipeline: gradient steps of each IR alignment")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--refine-points", args->refinePoints, "stage pipeline: observed points each IR alignment fits (random subset)")
+      ->check(CLI::Range(16, 100000))
+      ->capture_default_str();
   cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
   cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
   cmd->add_option("--category-check", args->categoryCheck,

@@ -13,6 +13,7 @@
 
 #include "app/viewer/frame_scene.h"
 #include "app/viewer/predicted_objects.h"
+#include "core/field/category_shape_set.h"
 
 namespace dtf::viewer {
 
@@ -54,6 +55,8 @@ class DetectionJob {
 
   ModelFolders folders_;
   std::unique_ptr<Models> models_;
+  // The category check's shapes, built with the models and kept: each Detect reuses them.
+  std::shared_ptr<const field::CategoryShapeSet> categoryShapes_;
   std::thread worker_;
   std::atomic<bool> running_{false};
   mutable std::mutex mutex_;

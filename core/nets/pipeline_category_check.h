@@ -14,13 +14,19 @@
 //     shapes over 256 points through the field): more than the rest of the frame together;
 //   40 frames, 2 refinement iterations: IoU50 47.7 -> 51.5 (61.5 -> 68.3), 5°5cm 73.4 -> 73.1,
 //     10°5cm 82.4 -> 82.8, for 8% of the refined frame's time.
-// So by default ("auto") it runs where refinement runs; making it cheap (the
-// plain evaluator, fewer shapes) is the way to turning it on everywhere.
+// Session 9 made it about 5x cheaper: only detections with another plausible category are
+// checked (their own category keeps the pose stage's pose), and the residual runs on the
+// libtorch-free evaluator with a shortlist of shapes (core/field/category_shape_set.h), spread over
+// the pipeline's threads. Same test split and machine, one thread: 62 ms a frame (330 for session
+// 8's code on its first 20 frames), IoU50 44.7 (64.1), 5°5cm 59.0, 10°5cm 78.6. That is still three
+// times the pose stage's 19 ms in the same run, so "auto" still leaves it to refinement.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/common/category.h"
+#include "core/field/category_shape_set.h"
 #include "core/geometry/object_pose.h"
 #include "core/nets/field_model.h"
 #include "core/nets/pose_inference.h"
@@ -39,6 +45,9 @@ struct CategoryCheckOptions {
   // |SDF| is clamped here (canonical units, diagonal 1) so that a few stray points from a mask's
   // bleed do not decide.
   float residualClamp = 0.05f;
+  // The categories' shapes for the residual; built from the field when null. Callers that run
+  // many frames build it once (categoryShapeSet), since each category's 21 evaluators take ~8 MB.
+  std::shared_ptr<const field::CategoryShapeSet> shapes;
 };
 
 struct CategoryCandidate {
@@ -51,11 +60,14 @@ struct CategoryCandidate {
 // refines, where it costs little). Throws InputError naming `option` for any other mode.
 bool categoryCheckEnabled(const std::string& mode, int refineIterations, const std::string& option = "--category-check");
 
+// The field's category shapes for shapeFitResidual (its weights exported to the plain evaluator).
+std::shared_ptr<const field::CategoryShapeSet> categoryShapeSet(FieldModel& field);
+
 // How well the category's shapes explain the points under `pose`: the mean clamped |SDF| at (up
 // to 256 of) the canonicalised points, for the best of the template g (v = 0) and the category's
 // training codes v. `clamp` for a pose that squeezes or spreads the points implausibly.
-float shapeFitResidual(FieldModel& field, Category category, const std::vector<Eigen::Vector3f>& points,
-                          const ObjectPose& pose, float clamp);
+float shapeFitResidual(const field::CategoryShapeSet& shapes, Category category, const std::vector<Eigen::Vector3f>& points,
+                       const ObjectPose& pose, float clamp);
 
 // The categories the check tries for a detection: the detector's own first, then every other
 // with a heatmap probability of at least minHeatmapScore. Just the detector's when there are no
@@ -63,11 +75,14 @@ float shapeFitResidual(FieldModel& field, Category category, const std::vector<E
 std::vector<Category> categoriesToTry(Category detected, const std::vector<float>& categoryScores,
                                       const CategoryCheckOptions& options);
 
-// Poses (one batched pass for all hypotheses of all objects) and residuals: result[i][k] is
-// object i under tries[i][k]. queries[i] supplies the points; g comes from the field, v is 0 for
-// every hypothesis so that none is favoured by a code meant for another category.
+// The candidates of each object: result[i][k] is object i under tries[i][k]. The first is the
+// detector's category under detectedPoses[i] (the pose stage's estimate with the detector's v);
+// every other category is placed by the pose network (one batched pass for all of the frame's)
+// with v = 0, since the detector's v was read for another category. Only objects with something
+// to compare are scored; an object with a single category keeps residual 0.
 std::vector<std::vector<CategoryCandidate>> fitCategoryCandidates(PoseNetwork& pose, FieldModel& field,
                                                                   const std::vector<PoseQuery>& queries,
+                                                                  const std::vector<ObjectPose>& detectedPoses,
                                                                   const std::vector<std::vector<Category>>& tries,
                                                                   const CategoryCheckOptions& options);
 

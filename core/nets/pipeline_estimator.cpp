@@ -70,31 +70,29 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     res.objects.push_back(std::move(obj));
   }
   auto t = Clock::now();
+  std::vector<ObjectPose> poses = estimatePoses(pose, queries);
+  res.timing.poseMs = msSince(t);
   if (o.categoryCheck.enabled) {
+    t = Clock::now();
     std::vector<std::vector<Category>> tries;
     for (const PipelineObject& obj : res.objects)
       tries.push_back(categoriesToTry(obj.category, detections[static_cast<size_t>(obj.detection)].categoryScores,
                                       o.categoryCheck));
-    const bool anyOther = std::any_of(tries.begin(), tries.end(), [](const auto& c) { return c.size() > 1; });
-    if (anyOther) {
-      auto candidates = fitCategoryCandidates(pose, field, queries, tries, o.categoryCheck);
-      for (size_t i = 0; i < res.objects.size(); ++i) {
-        const size_t k = chooseCategory(candidates[i], o.categoryCheck);
-        if (k == 0) continue;
-        // Another category: its g, and v = 0 (the detector's v was read for the other one).
-        const Category c = candidates[i][k].category;
-        res.objects[i].category = c;
-        res.objects[i].deformCode.assign(static_cast<size_t>(vDim), 0.0f);
-        queries[i].category = c;
-        queries[i].templateCode = tensorToVector(field.net->categoryCodes.index({categoryIndex(c)}));
-        queries[i].deformCode = res.objects[i].deformCode;
-      }
+    auto candidates = fitCategoryCandidates(pose, field, queries, poses, tries, o.categoryCheck);
+    for (size_t i = 0; i < res.objects.size(); ++i) {
+      const size_t k = chooseCategory(candidates[i], o.categoryCheck);
+      if (k == 0) continue;
+      // Another category: its g, its pose, and v = 0 (the detector's v was read for the other one).
+      const Category c = candidates[i][k].category;
+      res.objects[i].category = c;
+      res.objects[i].deformCode.assign(static_cast<size_t>(vDim), 0.0f);
+      queries[i].category = c;
+      queries[i].templateCode = tensorToVector(field.net->categoryCodes.index({categoryIndex(c)}));
+      queries[i].deformCode = res.objects[i].deformCode;
+      poses[i] = candidates[i][k].pose;
     }
     res.timing.categoryMs = msSince(t);
-    t = Clock::now();
   }
-  std::vector<ObjectPose> poses = estimatePoses(pose, queries);
-  res.timing.poseMs = msSince(t);
   for (size_t i = 0; i < res.objects.size(); ++i) {
     PipelineObject& obj = res.objects[i];
     obj.pose = poses[i];

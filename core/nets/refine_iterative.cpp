@@ -1,9 +1,23 @@
 #include "core/nets/refine_iterative.h"
 
-namespace dtf::nets {
+#include <algorithm>
 
-RefineResult refinePose(PoseNetwork& net, FieldModel& field, const PoseQuery& query, const ObjectPose& initial,
+namespace dtf::nets {
+namespace {
+std::vector<Eigen::Vector3f> everyKth(const std::vector<Eigen::Vector3f>& points, int most) {
+  const size_t n = static_cast<size_t>(std::max(1, most));
+  if (points.size() <= n) return points;
+  const size_t k = (points.size() + n - 1) / n;
+  std::vector<Eigen::Vector3f> out;
+  for (size_t i = 0; i < points.size(); i += k) out.push_back(points[i]);
+  return out;
+}
+}  // namespace
+
+RefineResult refinePose(PoseNetwork& net, FieldModel& field, const PoseQuery& fullQuery, const ObjectPose& initial,
                         const RefineOptions& o) {
+  PoseQuery query = fullQuery;
+  query.points = everyKth(fullQuery.points, o.maxPoints);
   const double clamp = o.alignment.residualClamp;
   RefineResult res;
   res.pose = initial;

@@ -17,6 +17,11 @@ struct RefineOptions {
   SdfAlignmentOptions alignment;
   double inlierThreshold = 0.04;  // canonical units (diagonal 1)
   int minInliers = 32;            // fewer inliers than this: keep every point
+  // The observed points the refinement judges fits by (losses, inliers, the re-run regression):
+  // every k-th of the mask's, at most this many. A mask holds up to tens of thousands, and
+  // evaluating the field on all of them several times an iteration was half the refinement's
+  // time (session 9), for a mean that a few thousand give as well.
+  int maxPoints = 2048;
 };
 
 struct RefineResult {

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <random>
 
+#include "core/nets/frozen_weights.h"
+
 namespace dtf::nets {
 
 namespace {
 torch::Device fieldDevice(FieldModel& field) { return field.net->categoryCodes.device(); }
+
 
 torch::Tensor pointsTensor(const std::vector<Eigen::Vector3f>& points, torch::Device device) {
   torch::Tensor t = torch::empty({static_cast<int64_t>(points.size()), 3});
@@ -59,6 +62,9 @@ SdfAlignmentResult alignToField(FieldModel& field, Category category, const std:
                                 const std::vector<Eigen::Vector3f>& allPoints, const ObjectPose& start,
                                 const SdfAlignmentOptions& o) {
   const torch::Device d = fieldDevice(field);
+  // It differentiates through the field but never updates it: with the weights frozen, backward
+  // skips their gradients (29% of the refinement's time, session 9).
+  const FrozenWeights frozen(*field.net);
   std::vector<Eigen::Vector3f> points = allPoints;
   if (static_cast<int>(points.size()) > o.maxPoints) {
     std::mt19937 rng(5);

@@ -65,10 +65,12 @@ TEST(CategoryCheckShippedField, TheResidualIsSmallOnlyForTheRightShapeAtItsPose)
   for (size_t i = 0; i < mesh.vertices.size(); i += 3)
     points.push_back((pose.R * (pose.scale() * mesh.vertices[i].cast<double>()) + pose.t).cast<float>());
   const float clamp = 0.05f;
-  const float right = shapeFitResidual(field, Category::Bottle, points, pose, clamp);
+  const auto shapes = categoryShapeSet(field);
+  EXPECT_EQ(shapes->shapeCount(Category::Bottle), field.net->deformCodes.size(0) / 6 + 1);  // 20 instances + template
+  const float right = shapeFitResidual(*shapes, Category::Bottle, points, pose, clamp);
   EXPECT_LT(right, 0.005f);  // the instance is one of the bottle shapes the residual tries
   ObjectPose moved = pose;
   moved.t += pose.R * Eigen::Vector3d(0, 0.25 * pose.scale(), 0);
-  EXPECT_GT(shapeFitResidual(field, Category::Bottle, points, moved, clamp), 4 * right);
-  EXPECT_GT(shapeFitResidual(field, Category::Laptop, points, pose, clamp), 4 * right);
+  EXPECT_GT(shapeFitResidual(*shapes, Category::Bottle, points, moved, clamp), 4 * right);
+  EXPECT_GT(shapeFitResidual(*shapes, Category::Laptop, points, pose, clamp), 4 * right);
 }
