@@ -87,7 +87,7 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
     nets::PipelineOptions options;
     options.refineIterations = refineIterations;
     options.categoryCheck.enabled = nets::categoryCheckEnabled("auto", refineIterations);
-    if (!categoryShapes_) categoryShapes_ = nets::categoryShapeSet(models_->field);
+    if (options.categoryCheck.enabled && !categoryShapes_) categoryShapes_ = nets::categoryShapeSet(models_->field);
     options.categoryCheck.shapes = categoryShapes_;
     // Boxes first: the viewer meshes the objects itself afterwards, one per frame, with the
     // libtorch-free evaluator (shape_actions.h), so the boxes are on screen without waiting.

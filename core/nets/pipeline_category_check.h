@@ -64,7 +64,7 @@ bool categoryCheckEnabled(const std::string& mode, int refineIterations, const s
 std::shared_ptr<const field::CategoryShapeSet> categoryShapeSet(FieldModel& field);
 
 // How well the category's shapes explain the points under `pose`: the mean clamped |SDF| at (up
-// to 256 of) the canonicalised points, for the best of the template g (v = 0) and the category's
+// to 128 of) the canonicalised points, for the best of the template g (v = 0) and the category's
 // training codes v. `clamp` for a pose that squeezes or spreads the points implausibly.
 float shapeFitResidual(const field::CategoryShapeSet& shapes, Category category, const std::vector<Eigen::Vector3f>& points,
                        const ObjectPose& pose, float clamp);
