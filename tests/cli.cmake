@@ -21,6 +21,10 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --category-check maybe --threads 1)
   dtf_bad_input(eval_refine_steps_zero "--refine-steps" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
                 --refine 2 --refine-steps 0 --out ${DTF_BAD}/e.json --threads 1)
+  dtf_bad_input(heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --heading-check perhaps --threads 1)
+  dtf_bad_input(eval_heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
+                --heading-check perhaps --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(bench_category_check_unknown "--category-check" $<TARGET_FILE:dtf> bench --end-to-end-only
                 --frames ${PROJECT_SOURCE_DIR}/assets/demo --category-check sometimes --repeats 1 --threads 1)
   dtf_bad_input(mesh_resolution_zero "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model

@@ -42,14 +42,14 @@ if(TARGET dtf_core_tests)
 endif()
 
 if(TARGET dtf)
-  # `dtf bench` end to end with the category check on the demo frames: the command runs and
-  # reports the check's stage (its timings are printed, never asserted).
-  add_test(NAME cli.bench_end_to_end_with_category_check
+  # `dtf bench` end to end with the category and heading checks on the demo frames: the command
+  # runs and reports both checks' stages (their timings are printed, never asserted).
+  add_test(NAME cli.bench_end_to_end_with_checks
            COMMAND $<TARGET_FILE:dtf> bench --frames ${PROJECT_SOURCE_DIR}/assets/demo/clean --end-to-end-only
-                   --category-check on --repeats 1 --threads 1
+                   --category-check on --heading-check on --repeats 1 --threads 1
                    --detector ${PROJECT_SOURCE_DIR}/assets/detector --pose ${PROJECT_SOURCE_DIR}/assets/pose
                    --field ${PROJECT_SOURCE_DIR}/assets/field/model)
-  set_tests_properties(cli.bench_end_to_end_with_category_check PROPERTIES TIMEOUT 120
+  set_tests_properties(cli.bench_end_to_end_with_checks PROPERTIES TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
-                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*category check [0-9.]+ ms/frame")
+                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*category check [0-9.]+ ms/frame, heading check [0-9.]+ ms/frame")
 endif()

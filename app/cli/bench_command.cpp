@@ -1,10 +1,12 @@
-// `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]`: how fast
+// `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]
+// [--heading-check M]`: how fast
 // the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
 // runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
 // FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
 // time them per object. Medians over all runs. BENCH.json:
 //   {"fps_end_to_end":, "stages_ms": {"detector", "peaks", "pose_per_object", "code_inference_per_object",
-//    "category_check" (per frame, 0 unless --category-check on), "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
+//    "category_check", "heading_check" (per frame, 0 unless --category-check / --heading-check on),
+//    "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -17,6 +19,7 @@
 #include "core/io/nocs_frame_reader.h"
 #include "core/nets/detector_model.h"
 #include "core/nets/field_model_io.h"
+#include "core/nets/field_weights_export.h"
 #include "core/nets/pipeline_estimator.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
@@ -29,6 +32,7 @@ struct BenchArgs {
               device = "cpu";
   int repeats = 5, refine = 2, threads = 0;
   std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
+  std::string headingCheck = "auto";   // the same
   bool endToEndOnly = false;           // skip the optional stages' pass (it takes minutes)
 };
 
@@ -56,7 +60,9 @@ std::vector<std::string> framesToBenchmark(const std::string& folder) {
 }
 
 void runBench(const BenchArgs& a) {
-  const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0);  // a bad mode fails before the models load
+  // A bad mode fails before the models load.
+  const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0);
+  const bool headingCheck = nets::headingCheckEnabled(a.headingCheck, 0);
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
@@ -64,11 +70,13 @@ void runBench(const BenchArgs& a) {
   nets::FieldModel field = nets::loadFieldModel(a.field, device);
   std::vector<std::string> prefixes = framesToBenchmark(a.frames);
 
-  std::vector<double> det, peaks, posePerObject, check, endToEnd, refine, code, mesh;
+  std::vector<double> det, peaks, posePerObject, check, heading, endToEnd, refine, code, mesh;
   int width = 0, height = 0, objects = 0;
   nets::PipelineOptions plain;
   plain.categoryCheck.enabled = categoryCheck;
   if (plain.categoryCheck.enabled) plain.categoryCheck.shapes = nets::categoryShapeSet(field);
+  plain.headingCheck.enabled = headingCheck;
+  if (plain.headingCheck.enabled) plain.headingCheck.weights = nets::plainFieldWeights(field);
   nets::PipelineOptions full;
   full.refineIterations = a.refine;
   full.inferCode = true;
@@ -85,6 +93,7 @@ void runBench(const BenchArgs& a) {
       det.push_back(res.timing.detectorMs);
       peaks.push_back(res.timing.peaksMs);
       check.push_back(res.timing.categoryMs);
+      heading.push_back(res.timing.headingMs);
       if (r == 0) objects += res.timing.objects;
       if (res.timing.objects > 0) posePerObject.push_back(res.timing.poseMs / res.timing.objects);
     }
@@ -103,12 +112,14 @@ void runBench(const BenchArgs& a) {
                         {"peaks", median(peaks)},
                         {"pose_per_object", median(posePerObject)},
                         {"category_check", median(check)},
+                        {"heading_check", median(heading)},
                         {"code_inference_per_object", median(code)},
                         {"mesh_extraction_per_object", median(mesh)},
                         {"refinement_per_object", median(refine)},
                         {"end_to_end", e2e}}},
                       {"refine_iterations", a.refine},
                       {"category_check", plain.categoryCheck.enabled},
+                      {"heading_check", plain.headingCheck.enabled},
                       {"threads", torch::get_num_threads()},
                       {"device", a.device},
                       {"resolution", {width, height}},
@@ -122,6 +133,7 @@ void runBench(const BenchArgs& a) {
             << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms, pose " << median(posePerObject)
             << " ms/object";
   if (plain.categoryCheck.enabled) std::cout << ", category check " << median(check) << " ms/frame";
+  if (plain.headingCheck.enabled) std::cout << ", heading check " << median(heading) << " ms/frame";
   std::cout << "\n";
   if (!a.endToEndOnly)
     std::cout << "  optional: refinement (" << a.refine << " it.) " << median(refine) << " ms/object, code inference "
@@ -143,6 +155,9 @@ void registerBench(CLI::App& app) {
                "time only the end-to-end runs (no refinement, code inference or meshes)");
   cmd->add_option("--category-check", args->categoryCheck,
                   "auto, on or off: the category check in the end-to-end runs (auto: off, as they do not refine)")
+      ->capture_default_str();
+  cmd->add_option("--heading-check", args->headingCheck,
+                  "auto, on or off: the heading check in the end-to-end runs (auto: off, as they do not refine)")
       ->capture_default_str();
   cmd->add_option("--detector", args->detector, "detector model folder")->capture_default_str();
   cmd->add_option("--pose", args->pose, "pose model folder")->capture_default_str();

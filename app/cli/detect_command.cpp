@@ -40,7 +40,7 @@ struct DetectArgs {
   std::string poseModel = "assets/pose", fieldModel = "assets/field/model", meshes, boxes;
   int refine = 0;
   bool noPose = false;
-  std::string categoryCheck = "auto";
+  std::string categoryCheck = "auto", headingCheck = "auto";
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
@@ -70,6 +70,7 @@ class OwnedPoseStage : public nets::DetectionStage {
     nets::PipelineOptions o;
     o.refineIterations = a.refine;
     o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine);
+    o.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
     return o;
   }
   nets::PoseNetwork pose_;
@@ -159,6 +160,11 @@ void registerDetect(CLI::App& app) {
                   "auto (on with --refine), on or off: a second opinion on each detection's category from the fit "
                   "of the plausible categories' shapes (about 70 ms per object; objects it renames keep the "
                   "detector's in \"detected_category\")")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--heading-check", args->headingCheck,
+                  "auto (on with --refine), on or off: turn each camera and laptop to the heading at which its "
+                  "shape fits the points best, before refinement")
       ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   cmd->add_option("--meshes", args->meshes, "write each object's mesh at its pose as DIR/RESULT_object_K.glb");

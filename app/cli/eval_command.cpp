@@ -21,6 +21,7 @@
 #include "core/nets/detector_evaluation.h"
 #include "core/nets/detector_reference_codes.h"
 #include "core/nets/field_model_io.h"
+#include "core/nets/field_weights_export.h"
 #include "core/nets/pipeline_evaluation.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
@@ -40,6 +41,8 @@ struct EvalArgs {
   std::string categoryCheck = "auto";
   float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
   float categoryMinScore = nets::CategoryCheckOptions{}.minHeatmapScore;
+  std::string headingCheck = "auto";
+  field::HeadingSearchOptions heading;
 };
 
 nlohmann::json evalDetectorStage(const EvalArgs& a) {
@@ -100,6 +103,11 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
   o.pipeline.categoryCheck.minHeatmapScore = a.categoryMinScore;
   if (o.pipeline.categoryCheck.enabled) o.pipeline.categoryCheck.shapes = nets::categoryShapeSet(field);
+  o.pipeline.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
+  o.pipeline.headingCheck.search = a.heading;
+  if (o.pipeline.headingCheck.enabled)
+    o.pipeline.headingCheck.weights =
+        o.pipeline.categoryCheck.shapes ? o.pipeline.categoryCheck.shapes->weights() : nets::plainFieldWeights(field);
   o.chamfer = !a.noChamfer;
   o.maxFrames = a.maxFrames;
   std::unique_ptr<nets::TrainingProgressBar> bar;
@@ -126,6 +134,12 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
                          {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
                          {"min_heatmap_score", o.pipeline.categoryCheck.minHeatmapScore}};
+  j["heading_check"] = {{"enabled", o.pipeline.headingCheck.enabled},
+                        {"switch_ratio", a.heading.switchRatio},
+                        {"coarse_headings", a.heading.coarseHeadings},
+                        {"fine_rounds", a.heading.fineRounds},
+                        {"points", a.heading.points},
+                        {"translation_steps", a.heading.translationSteps}};
   j["pose_model"] = a.poseModel;
   j["field"] = fieldDir;
   j["detector"] = a.masks == "detector" ? a.detectorModel : "";
@@ -188,6 +202,29 @@ void registerEval(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--category-min-score", args->categoryMinScore,
                   "stage pipeline: try only categories with at least this heatmap probability at the peak")
+      ->capture_default_str();
+  cmd->add_option("--heading-check", args->headingCheck,
+                  "stage pipeline: auto (on with --refine), on or off: turn cameras and laptops to the heading "
+                  "at which their shape fits the points best")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--heading-switch-ratio", args->heading.switchRatio,
+                  "stage pipeline: take another heading when its fit residual is below this times the pose stage's")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  cmd->add_option("--heading-coarse", args->heading.coarseHeadings, "stage pipeline: headings tried all round")
+      ->check(CLI::Range(1, 360))
+      ->capture_default_str();
+  cmd->add_option("--heading-fine-rounds", args->heading.fineRounds,
+                  "stage pipeline: rounds of halved turns around the best two headings")
+      ->check(CLI::Range(0, 10))
+      ->capture_default_str();
+  cmd->add_option("--heading-points", args->heading.points, "stage pipeline: observed points each heading is scored on")
+      ->check(CLI::Range(8, 100000))
+      ->capture_default_str();
+  cmd->add_option("--heading-translation-steps", args->heading.translationSteps,
+                  "stage pipeline: Gauss-Newton steps of the shape's position at each heading")
+      ->check(CLI::Range(0, 10))
       ->capture_default_str();
   cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();

@@ -5,6 +5,7 @@
 #include "app/viewer/frame_list.h"
 #include "core/common/error.h"
 #include "core/nets/field_model_io.h"
+#include "core/nets/field_weights_export.h"
 #include "core/nets/pipeline_estimator.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
@@ -89,6 +90,9 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
     options.categoryCheck.enabled = nets::categoryCheckEnabled("auto", refineIterations);
     if (options.categoryCheck.enabled && !categoryShapes_) categoryShapes_ = nets::categoryShapeSet(models_->field);
     options.categoryCheck.shapes = categoryShapes_;
+    options.headingCheck.enabled = nets::headingCheckEnabled("auto", refineIterations);
+    if (options.headingCheck.enabled)
+      options.headingCheck.weights = categoryShapes_ ? categoryShapes_->weights() : nets::plainFieldWeights(models_->field);
     // Boxes first: the viewer meshes the objects itself afterwards, one per frame, with the
     // libtorch-free evaluator (shape_actions.h), so the boxes are on screen without waiting.
     options.meshes = false;

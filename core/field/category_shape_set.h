@@ -27,6 +27,7 @@ class CategoryShapeSet {
 
   // Template plus training instances (built on first use, then cached; thread-safe).
   size_t shapeCount(Category category) const { return shapes(category).size(); }
+  const std::shared_ptr<const FieldWeights>& weights() const { return weights_; }
 
  private:
   const std::vector<FieldEvaluator>& shapes(Category category) const;

@@ -1,5 +1,7 @@
 #include "core/nets/field_code_inference.h"
 
+#include "core/nets/frozen_weights.h"
+
 #include <chrono>
 #include <random>
 
@@ -41,7 +43,9 @@ CodeFitResult fitCode(FieldModel& model, Category category, FitTarget target, co
   DeformableTemplateFieldImpl& net = *model.net;
   net.to(device);
   net.eval();
-  for (auto& p : net.parameters()) p.set_requires_grad(false);
+  // Only the code is optimised; the field's weights are constant for this fit and trainable again
+  // after it (a caller that goes on training the model is not left with a frozen one).
+  FrozenWeights frozen(net);
   torch::manual_seed(seed);
   auto toTensor = [&](const std::vector<Eigen::Vector3f>& v) {
     return torch::from_blob(const_cast<float*>(v.data()->data()), {static_cast<long>(v.size()), 3}).clone().to(device);

@@ -54,4 +54,8 @@ std::string fieldWeightsBytes(FieldModel& model) {
   return out;
 }
 
+std::shared_ptr<const field::FieldWeights> plainFieldWeights(FieldModel& model) {
+  return std::make_shared<const field::FieldWeights>(field::parseFieldWeights(fieldWeightsBytes(model), "field model in memory"));
+}
+
 }  // namespace dtf::nets

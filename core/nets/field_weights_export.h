@@ -2,6 +2,9 @@
 // viewer can evaluate the MLPs itself); the layout is documented in field_weights_format.md.
 #pragma once
 #include <filesystem>
+#include <memory>
+
+#include "core/field/field_weights.h"
 
 #include "core/nets/field_model.h"
 
@@ -11,5 +14,8 @@ namespace dtf::nets {
 void exportFieldWeights(FieldModel& model, const std::filesystem::path& file);
 // The bytes of that file (field::parseFieldWeights reads them back).
 std::string fieldWeightsBytes(FieldModel& model);
+// The same weights read back for core/field's libtorch-free evaluator (the pipeline's category
+// and heading checks score shapes with it).
+std::shared_ptr<const field::FieldWeights> plainFieldWeights(FieldModel& model);
 
 }  // namespace dtf::nets

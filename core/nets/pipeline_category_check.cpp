@@ -17,8 +17,7 @@ constexpr size_t kResidualPoints = 128;
 }  // namespace
 
 std::shared_ptr<const field::CategoryShapeSet> categoryShapeSet(FieldModel& field) {
-  auto weights = std::make_shared<const field::FieldWeights>(field::parseFieldWeights(fieldWeightsBytes(field), "field model in memory"));
-  return std::make_shared<const field::CategoryShapeSet>(std::move(weights));
+  return std::make_shared<const field::CategoryShapeSet>(plainFieldWeights(field));
 }
 
 float shapeFitResidual(const field::CategoryShapeSet& shapes, Category category, const std::vector<Eigen::Vector3f>& points,

@@ -93,6 +93,11 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     }
     res.timing.categoryMs = msSince(t);
   }
+  if (o.headingCheck.enabled) {
+    t = Clock::now();
+    checkHeadings(field, queries, poses, o.headingCheck);
+    res.timing.headingMs = msSince(t);
+  }
   for (size_t i = 0; i < res.objects.size(); ++i) {
     PipelineObject& obj = res.objects[i];
     obj.pose = poses[i];

@@ -1,7 +1,8 @@
 // The pose half of the end-to-end pipeline: from a frame's detections (category, score, code v,
 // mask) to each object's pose, size, refined code and, optionally, its mesh. Per object: masked
-// depth -> points -> pose regression (one batched pass for the frame) -> optional IR refinement ->
-// optional code inference -> optional mesh from the field code. runPipeline adds the detector.
+// depth -> points -> pose regression (one batched pass for the frame) -> optional category and
+// heading checks -> optional IR refinement -> optional code inference -> optional mesh from the
+// field code. runPipeline adds the detector.
 #pragma once
 #include <opencv2/core.hpp>
 #include <string>
@@ -13,6 +14,7 @@
 #include "core/nets/field_model.h"
 #include "core/nets/field_query.h"
 #include "core/nets/pipeline_category_check.h"
+#include "core/nets/pipeline_heading_check.h"
 #include "core/nets/pose_network.h"
 #include "core/nets/refine_iterative.h"
 
@@ -25,6 +27,7 @@ struct PipelineOptions {
   bool trimMaskBleed = true; // drop masked points far from the object (pipeline_object_points.h)
   bool inferCode = false;    // replace the detector's v by auto-decoding the observed points
   CategoryCheckOptions categoryCheck;  // a second opinion on the detector's category
+  HeadingCheckOptions headingCheck;    // the heading of cameras, laptops and mugs from their shape's fit
   bool meshes = false;       // extract each object's mesh (canonical frame)
   FieldMeshOptions mesh;
 };
@@ -49,7 +52,7 @@ struct PipelineDrop {
 
 // Per-stage wall times of one frame, milliseconds (sums over the frame's objects).
 struct PipelineTiming {
-  double detectorMs = 0, peaksMs = 0, categoryMs = 0, poseMs = 0, codeMs = 0, meshMs = 0, refineMs = 0, totalMs = 0;
+  double detectorMs = 0, peaksMs = 0, categoryMs = 0, headingMs = 0, poseMs = 0, codeMs = 0, meshMs = 0, refineMs = 0, totalMs = 0;
   int objects = 0;
 };
 

@@ -138,6 +138,18 @@ TEST_F(FieldTrainingTest, CodeInferenceRecoversATrainingShape) {
   EXPECT_LT(cd, 2e-3);
 }
 
+TEST_F(FieldTrainingTest, CodeInferenceLeavesTrainableWeightsTrainable) {
+  // A model that is still being trained (fresh weights, every flag on) keeps its flags through a
+  // fit, and the fit leaves no gradient in them: only the code is optimised.
+  FieldModel fresh = makeFieldModel(loadFieldConfig(tinyConfigPath()), *shapes_);
+  const FieldShape& target = (*shapes_)[0];
+  fitCode(fresh, target.category, FitTarget::DeformationCode, fitDataFromSdfSamples(target.samples));
+  for (const auto& p : fresh.net->named_parameters()) {
+    EXPECT_TRUE(p.value().requires_grad()) << p.key();
+    EXPECT_FALSE(p.value().grad().defined() && p.value().grad().abs().sum().item<double>() > 0) << p.key();
+  }
+}
+
 TEST_F(FieldTrainingTest, TrainingResumesFromItsCheckpoint) {
   auto dir = tempDir("resume");
   FieldConfig cfg = model_->net->config;

@@ -1,0 +1,42 @@
+// The pipeline's heading check: each camera and laptop is turned about its up axis to the heading
+// at which its own shape (the category template deformed by the object's code) fits the observed
+// points best (core/field/heading_search.h). Runs after the category check and before
+// refinement, which starts from its heading.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/field/field_weights.h"
+#include "core/field/heading_search.h"
+#include "core/geometry/object_pose.h"
+#include "core/nets/field_model.h"
+#include "core/nets/pose_inference.h"
+
+namespace dtf::nets {
+
+struct HeadingCheckOptions {
+  bool enabled = false;
+  // Mugs are left out: their heading rests on the handle, a few percent of the points, and on the
+  // validation split (session 10) the search turned more mugs away from the truth than towards it,
+  // where refinement alone brought most of them round (10°5cm 86 with refinement alone, 63 after
+  // the search). Cameras and laptops gained without refinement and held or gained with it.
+  std::vector<Category> categories{Category::Camera, Category::Laptop};
+  field::HeadingSearchOptions search;
+  // The field for the plain evaluator; exported from the field model when null. Callers that
+  // run many frames export it once (plainFieldWeights).
+  std::shared_ptr<const field::FieldWeights> weights;
+};
+
+// Whether the check runs, from a command-line mode, by the category check's rule: "on", "off", or
+// "auto" (on when the pipeline refines, where its cost is small beside refinement's). Throws
+// InputError naming `option` for any other mode.
+bool headingCheckEnabled(const std::string& mode, int refineIterations, const std::string& option = "--heading-check");
+
+// Turns poses[i] of each query of one of options.categories where the search finds a clearly
+// better heading; the others are left as they are. The searches run on torch's intra-op
+// threads. Returns how many poses changed.
+int checkHeadings(FieldModel& field, const std::vector<PoseQuery>& queries, std::vector<ObjectPose>& poses,
+                  const HeadingCheckOptions& options);
+
+}  // namespace dtf::nets

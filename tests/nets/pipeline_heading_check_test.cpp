@@ -1,0 +1,80 @@
+// The pipeline's heading check on the shipped field: a camera seen at a wrongly turned pose is
+// turned back, a mug (not a searched category) and a bottle (symmetric) are left alone, and the
+// modes follow the category check's rule.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+
+#include "core/common/error.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/field_query.h"
+#include "core/nets/field_weights_export.h"
+#include "core/nets/pipeline_heading_check.h"
+
+using namespace dtf;
+using namespace dtf::nets;
+
+namespace {
+// Points on the instance's surface at the pose (every third vertex of a 48³ mesh), as a query.
+PoseQuery surfaceQuery(FieldModel& field, const std::string& instance, const ObjectPose& pose) {
+  const int i = field.instanceIndex(instance);
+  EXPECT_GE(i, 0) << instance;
+  FieldMeshOptions mo;
+  mo.resolution = 48;
+  const FieldCode code = instanceFieldCode(field, i);
+  TriangleMesh mesh = extractFieldMesh(field, code, mo);
+  PoseQuery q;
+  q.category = code.category;
+  for (size_t k = 0; k < mesh.vertices.size(); k += 3)
+    q.points.push_back((pose.R * (pose.scale() * mesh.vertices[k].cast<double>()) + pose.t).cast<float>());
+  q.templateCode = code.templateCode;
+  q.deformCode = code.deformCode;
+  return q;
+}
+
+double angleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return std::acos(std::clamp(((a.transpose() * b).trace() - 1) / 2, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+}
+}  // namespace
+
+TEST(HeadingCheck, AutoRunsItOnlyWithRefinementAndOtherModesAreRejected) {
+  EXPECT_FALSE(headingCheckEnabled("auto", 0));
+  EXPECT_TRUE(headingCheckEnabled("auto", 1));
+  EXPECT_TRUE(headingCheckEnabled("on", 0));
+  EXPECT_FALSE(headingCheckEnabled("off", 3));
+  EXPECT_THROW(headingCheckEnabled("perhaps", 0), InputError);
+}
+
+TEST(HeadingCheckShippedField, TurnsACameraBackAndLeavesOtherCategories) {
+  const auto dir = std::filesystem::path(DTF_SOURCE_DIR) / "assets/field/model";
+  ASSERT_TRUE(std::filesystem::exists(dir / "manifest.json"));
+  torch::set_num_threads(1);
+  FieldModel field = loadFieldModel(dir);
+  ObjectPose truth;
+  truth.R = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+            Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  truth.t = Eigen::Vector3d(0.02, 0.03, 0.75);
+  truth.size = Eigen::Vector3d(0.12, 0.08, 0.07);
+  const std::vector<PoseQuery> queries{surfaceQuery(field, "camera_0002", truth), surfaceQuery(field, "mug_0002", truth),
+                                       surfaceQuery(field, "bottle_0002", truth)};
+  ObjectPose turned = truth;
+  turned.R = truth.R * rotationAboutY(2.0);  // about 115 degrees off
+  std::vector<ObjectPose> poses(3, turned);
+
+  HeadingCheckOptions o;
+  o.enabled = true;
+  o.weights = plainFieldWeights(field);
+  EXPECT_EQ(checkHeadings(field, queries, poses, o), 1);
+  EXPECT_LT(angleDegrees(poses[0].R, truth.R), 5.0);
+  EXPECT_LT((poses[0].t - truth.t).norm(), 0.01);
+  EXPECT_TRUE(poses[1].R.isApprox(turned.R)) << "mugs are not searched";
+  EXPECT_TRUE(poses[2].R.isApprox(turned.R)) << "a bottle has no heading";
+
+  o.enabled = false;
+  std::vector<ObjectPose> untouched(3, turned);
+  EXPECT_EQ(checkHeadings(field, queries, untouched, o), 0);
+  EXPECT_TRUE(untouched[0].R.isApprox(turned.R));
+}
