@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/common/error.h"
+#include "core/field/sdf_fit_residual.h"
 
 namespace dtf::field {
 namespace {
@@ -11,12 +12,6 @@ namespace {
 // or 16 points gave the same table as scoring every shape on every point; 2 from 32 and 1 from 32
 // renamed a few objects differently. 16 points cost as much as 32 (the evaluator pads to 32).
 constexpr size_t kScreenPoints = 32, kShortlist = 3;
-
-float clampedMeanAbs(const std::vector<float>& sdf, float clamp) {
-  double sum = 0;
-  for (float s : sdf) sum += std::min(std::abs(s), clamp);
-  return sdf.empty() ? clamp : static_cast<float>(sum / static_cast<double>(sdf.size()));
-}
 }  // namespace
 
 CategoryShapeSet::CategoryShapeSet(std::shared_ptr<const FieldWeights> weights) : weights_(std::move(weights)) {

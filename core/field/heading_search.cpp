@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/field/sdf_fit_residual.h"
+
 namespace dtf::field {
 namespace {
 
@@ -69,9 +71,7 @@ class HeadingScorer {
     for (size_t i = 0; i < turned.size(); ++i) moved[i] = turned[i] + shift;
     shape_.sdf(moved, sdf_);
     evaluations_ += moved.size();
-    double sum = 0;
-    for (float s : sdf_) sum += std::min(std::abs(s), o_.clamp);
-    return static_cast<float>(sum / static_cast<double>(std::max<size_t>(1, sdf_.size())));
+    return clampedMeanAbs(sdf_, o_.clamp);
   }
 
   const FieldEvaluator& shape_;
@@ -125,11 +125,9 @@ HeadingSearchResult searchHeading(const FieldEvaluator& shape, const std::vector
   const HeadingFit& best = fits[0].residual <= fits.back().residual ? fits[0] : fits.back();
   result.startResidual = startResidual;
   result.evaluations = scorer.evaluations();
-  double turn = std::remainder(best.heading, 2 * kPi);
   if (best.residual < o.switchRatio * startResidual) {
     result.pose = applyFit(pose, best);
     result.residual = best.residual;
-    result.turnDegrees = turn * 180 / kPi;
     result.changed = true;
   } else {
     result.residual = startResidual;

@@ -36,7 +36,6 @@ struct HeadingSearchResult {
   ObjectPose pose;            // the chosen heading and position (the input pose when kept)
   float residual = 0;         // mean clamped |SDF| at the chosen pose
   float startResidual = 0;    // the same at the input pose, position refitted
-  double turnDegrees = 0;     // the chosen turn about the up axis (0 when kept)
   bool changed = false;
   size_t evaluations = 0;     // SDF evaluations spent
 };
