@@ -67,6 +67,7 @@ const std::map<std::string, Field>& fields() {
       {"inputWidth", field(&DetectorConfig::inputWidth, 32, 4096)},
       {"inputHeight", field(&DetectorConfig::inputHeight, 32, 4096)},
       {"baseWidth", field(&DetectorConfig::baseWidth, 2, 256)},
+      {"decoderWidth", field(&DetectorConfig::decoderWidth, 0, 1024)},
       {"encoderStages", field(&DetectorConfig::encoderStages, 3, 4)},
       {"codeSize", field(&DetectorConfig::codeSize, 1, 1024)},
       {"depthMeanM", field(&DetectorConfig::depthMeanM, 0.0, 100.0)},
@@ -109,6 +110,7 @@ DetectorConfig detectorConfigFromJson(const nlohmann::json& j, const std::string
     throw InputError(where, "inputWidth and inputHeight must be multiples of " + std::to_string(divisor) + " (2^" +
                                 std::to_string(c.encoderStages) + " for " + std::to_string(c.encoderStages) +
                                 " encoder stages)");
+  c.decoderWidth = c.resolvedDecoderWidth();  // written back explicitly
   return c;
 }
 

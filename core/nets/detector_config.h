@@ -16,6 +16,11 @@ struct DetectorConfig {
   int inputWidth = 320;
   int inputHeight = 240;
   int baseWidth = 16;  // encoder widths w, 2w, 4w (, 8w) per stream
+  // Channels of the stride-4 decoder and of both heads' hidden layers. 0 (the default, and
+  // every config written before this option) reads as 4 x baseWidth, the width of detectors
+  // v1-v5. The stride-4 convolutions are most of the detector's cost: 32 instead of 64 cuts
+  // its multiply-adds by more than half.
+  int decoderWidth = 0;
   // Stride-2 encoder stages per stream: 3 (detectors v1-v4) or 4 (a stride-16 stage whose
   // receptive field covers a whole object at 320x240; its map is merged back into stride 8).
   int encoderStages = 3;
@@ -46,6 +51,7 @@ struct DetectorConfig {
   std::array<double, 6> minDistanceM{};
   double maskThreshold = 0.5;
 
+  int resolvedDecoderWidth() const { return decoderWidth > 0 ? decoderWidth : 4 * baseWidth; }
   int outputStride() const { return 4; }
   int outputWidth() const { return inputWidth / outputStride(); }
   int outputHeight() const { return inputHeight / outputStride(); }

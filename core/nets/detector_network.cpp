@@ -6,6 +6,13 @@ namespace dtf::nets {
 namespace {
 thread_local MacCounter* activeCounter = nullptr;
 namespace F = torch::nn::functional;
+
+// Per-sample, per-channel variance over H x W (biased) of x given its mean [B, C, 1, 1]. The same
+// value as x.var({2, 3}, false), computed as the mean squared deviation: libtorch 1.13's var over
+// spatial dimensions is about 4x slower on the CPU, and the 16 calls of a forward pass cost 9 ms.
+torch::Tensor spatialVariance(const torch::Tensor& x, const torch::Tensor& mean) {
+  return (x - mean).square().mean({2, 3}, true);
+}
 }  // namespace
 
 MacCounter::MacCounter() : previous_(activeCounter) { activeCounter = this; }
@@ -44,10 +51,10 @@ WAdaInImpl::WAdaInImpl(int channels) : channels_(channels) {
 torch::Tensor WAdaInImpl::forward(const torch::Tensor& rgb, const torch::Tensor& depth) {
   const double eps = 1e-5;
   auto muR = rgb.mean({2, 3}, true);
-  auto sigmaR = (rgb.var({2, 3}, false, true) + eps).sqrt();
-  auto muD = depth.mean({2, 3});
-  auto logSigmaD = 0.5 * (depth.var({2, 3}, false) + eps).log();
-  auto target = statsMap_->forward(torch::cat({muD, logSigmaD}, 1));  // [B, 2C]
+  auto sigmaR = (spatialVariance(rgb, muR) + eps).sqrt();
+  auto muD = depth.mean({2, 3}, true);
+  auto logSigmaD = 0.5 * (spatialVariance(depth, muD) + eps).log();
+  auto target = statsMap_->forward(torch::cat({muD.flatten(1), logSigmaD.flatten(1)}, 1));  // [B, 2C]
   MacCounter::add(int64_t(rgb.size(0)) * 4 * channels_ * channels_);
   auto mu = target.slice(1, 0, channels_).unsqueeze(-1).unsqueeze(-1);
   auto sigma = target.slice(1, channels_, 2 * channels_).exp().unsqueeze(-1).unsqueeze(-1);
@@ -79,15 +86,16 @@ DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config)
   // merged back to 8w channels.
   if (stages_ == 4) lateral3_ = register_module("lateral3", ConvBnRelu(16 * w + 8 * w, 8 * w, 1, 1));
   // Upsampling stage: the stride-8 map (8w channels) x2, concatenated with the stride-4 fused map
-  // (4w channels).
-  up1_ = register_module("up1", ConvBnRelu(8 * w + 4 * w, 4 * w, 1));
-  up2_ = register_module("up2", ConvBnRelu(4 * w, 4 * w, 1));
-  heatHidden_ = register_module("heatHidden", CountedConv(4 * w, 4 * w, 3, 1, true));
-  heatOut_ = register_module("heatOut", CountedConv(4 * w, kNumCategories, 1, 1, true));
-  segGlobal_ = register_module("segGlobal", CountedConv(4 * w, 1, 1, 1, true));
-  codeHidden_ = register_module("codeHidden", CountedConv(4 * w, 4 * w, 3, 1, true));
-  codeOut_ = register_module("codeOut", CountedConv(4 * w, config.codeSize, 1, 1, true));
-  segLocal_ = register_module("segLocal", CountedConv(4 * w, 1, 1, 1, true));
+  // (4w channels); the decoder and the heads' hidden layers are D wide.
+  const int D = config.resolvedDecoderWidth();
+  up1_ = register_module("up1", ConvBnRelu(8 * w + 4 * w, D, 1));
+  up2_ = register_module("up2", ConvBnRelu(D, D, 1));
+  heatHidden_ = register_module("heatHidden", CountedConv(D, D, 3, 1, true));
+  heatOut_ = register_module("heatOut", CountedConv(D, kNumCategories, 1, 1, true));
+  segGlobal_ = register_module("segGlobal", CountedConv(D, 1, 1, 1, true));
+  codeHidden_ = register_module("codeHidden", CountedConv(D, D, 3, 1, true));
+  codeOut_ = register_module("codeOut", CountedConv(D, config.codeSize, 1, 1, true));
+  segLocal_ = register_module("segLocal", CountedConv(D, 1, 1, 1, true));
   // CenterNet's prior: start every heatmap score near 0.1 so the focal loss is not swamped.
   torch::NoGradGuard noGrad;
   heatOut_->conv->bias.fill_(-2.19);

@@ -34,7 +34,9 @@ SetAbstractionOutput SetAbstractionImpl::forward(const torch::Tensor& xyz, const
   }
   // B x (3 + C) x M x k for the 1x1 convolutions, then max over the group members.
   torch::Tensor h = mlp_->forward(grouped.permute({0, 3, 1, 2}).contiguous());
-  torch::Tensor pooled = std::get<0>(h.max(3));  // B x C_out x M
+  // Inference takes the values only (amax): max() also finds the indices and costs 10x more
+  // here. Training keeps max(), whose gradient goes to one member where several tie.
+  torch::Tensor pooled = is_training() ? std::get<0>(h.max(3)) : h.amax(3);  // B x C_out x M
   return {centres, pooled.permute({0, 2, 1}).contiguous()};
 }
 

@@ -148,6 +148,23 @@ TEST(DetectorNetwork, AFourthStageKeepsTheOutputShapesAndTheThreeStageNames) {
   EXPECT_GT(countParameters(*net4), countParameters(*net3));
 }
 
+TEST(DetectorNetwork, ANarrowerDecoderKeepsTheOutputShapesAndCostsFewerFlops) {
+  configureTorchThreads(1);
+  DetectorConfig wide = toy::tinyDetectorConfig(), narrow = wide;
+  narrow.decoderWidth = wide.resolvedDecoderWidth() / 2;
+  torch::manual_seed(1);
+  DetectorNet netWide(wide), netNarrow(narrow);
+  netWide->eval();
+  netNarrow->eval();
+  auto color = torch::randn({1, 3, wide.inputHeight, wide.inputWidth}), depth = torch::randn({1, 2, wide.inputHeight, wide.inputWidth});
+  auto a = netWide->forward(color, depth), b = netNarrow->forward(color, depth);
+  EXPECT_EQ(b.heatmapLogits.sizes(), a.heatmapLogits.sizes());
+  EXPECT_EQ(b.codes.sizes(), a.codes.sizes());
+  EXPECT_EQ(b.segGlobalLogits.sizes(), a.segGlobalLogits.sizes());
+  EXPECT_EQ(netNarrow->named_parameters(true)["up2.conv.conv.weight"].size(0), narrow.decoderWidth);
+  EXPECT_LT(measureDetectorFlops(netNarrow, narrow), measureDetectorFlops(netWide, wide));
+}
+
 TEST(DetectorSegmentation, FocalLossMatchesTheFormulaOnOnePixel) {
   // One keypoint (target 1, p = 0.5) and one negative (target 0.5, p = 0.25).
   auto logits = torch::tensor({0.0f, std::log(0.25f / 0.75f)});
@@ -223,6 +240,13 @@ TEST(DetectorConfig, RoundTripsAndRejectsTyposAndBadValues) {
   EXPECT_NO_THROW(detectorConfigFromJson({{"inputWidth", 328}}, "x.json"));
   EXPECT_THROW(detectorConfigFromJson({{"inputWidth", 328}, {"encoderStages", 4}}, "x.json"), dtf::InputError);
   EXPECT_THROW(detectorConfigFromJson({{"encoderStages", 5}}, "x.json"), dtf::InputError);
+  // A config from before the decoder width existed reads as detectors v1-v5's 4 x baseWidth,
+  // and is written back with the width spelt out.
+  DetectorConfig old = detectorConfigFromJson({{"baseWidth", 12}}, "x.json");
+  EXPECT_EQ(old.decoderWidth, 48);
+  EXPECT_EQ(detectorConfigToJson(old)["decoderWidth"], 48);
+  EXPECT_EQ(detectorConfigFromJson({{"baseWidth", 12}, {"decoderWidth", 20}}, "x.json").decoderWidth, 20);
+  EXPECT_THROW(detectorConfigFromJson({{"decoderWidth", -1}}, "x.json"), dtf::InputError);
   c.encoderStages = 4;
   EXPECT_EQ(detectorConfigFromJson(detectorConfigToJson(c), "test").encoderStages, 4);
   EXPECT_EQ(DetectorConfig{}.encoderStages, 3);  // the configs of detectors v1-v4 name no stage count
