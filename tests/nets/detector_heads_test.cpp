@@ -148,6 +148,27 @@ TEST(DetectorNetwork, AFourthStageKeepsTheOutputShapesAndTheThreeStageNames) {
   EXPECT_GT(countParameters(*net4), countParameters(*net3));
 }
 
+// W-AdaIN as its header states it, written with libtorch's own var(): the block computes the
+// variances its own (faster) way and must give the same answer.
+TEST(DetectorNetwork, WAdaInFollowsItsFormula) {
+  torch::manual_seed(4);
+  WAdaIn block(3);
+  {
+    torch::NoGradGuard noGrad;
+    for (auto& p : block->parameters()) p.copy_(0.3 * torch::randn_like(p));
+  }
+  auto rgb = torch::randn({2, 3, 7, 5}) * 2 + 1, depth = torch::rand({2, 3, 7, 5});
+  const double eps = 1e-5;
+  auto params = block->named_parameters(true);
+  auto muD = depth.mean({2, 3}), logSigmaD = 0.5 * (depth.var({2, 3}, false) + eps).log();
+  auto target = torch::linear(torch::cat({muD, logSigmaD}, 1), params["statsMap.weight"], params["statsMap.bias"]);
+  auto mu = target.slice(1, 0, 3).view({2, 3, 1, 1}), sigma = target.slice(1, 3, 6).exp().view({2, 3, 1, 1});
+  auto muR = rgb.mean({2, 3}, true), sigmaR = (rgb.var({2, 3}, false, true) + eps).sqrt();
+  auto a = torch::sigmoid(params["alpha"]).view({1, 3, 1, 1});
+  auto expected = (1 - a) * rgb + a * (sigma * (rgb - muR) / sigmaR + mu);
+  EXPECT_LT((block->forward(rgb, depth) - expected).abs().max().item<double>(), 1e-5);
+}
+
 TEST(DetectorNetwork, ANarrowerDecoderKeepsTheOutputShapesAndCostsFewerFlops) {
   configureTorchThreads(1);
   DetectorConfig wide = toy::tinyDetectorConfig(), narrow = wide;
