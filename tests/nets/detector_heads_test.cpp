@@ -122,20 +122,28 @@ TEST(DetectorSegmentation, FusionIsTheProductOfTheTwoSigmoidsAtInputSize) {
               reference.item<float>(), 1e-4);
 }
 
+namespace {
+// Both networks (eval mode) on one random frame of c's input size give outputs of the same shapes.
+void expectSameOutputShapes(DetectorNet& a, DetectorNet& b, const DetectorConfig& c) {
+  a->eval();
+  b->eval();
+  auto color = torch::randn({1, 3, c.inputHeight, c.inputWidth}), depth = torch::randn({1, 2, c.inputHeight, c.inputWidth});
+  auto outA = a->forward(color, depth), outB = b->forward(color, depth);
+  EXPECT_EQ(outB.heatmapLogits.sizes(), outA.heatmapLogits.sizes());
+  EXPECT_EQ(outB.codes.sizes(), outA.codes.sizes());
+  EXPECT_EQ(outB.segGlobalLogits.sizes(), outA.segGlobalLogits.sizes());
+  EXPECT_EQ(outB.segLocalLogits.sizes(), outA.segLocalLogits.sizes());
+}
+}  // namespace
+
 TEST(DetectorNetwork, AFourthStageKeepsTheOutputShapesAndTheThreeStageNames) {
   configureTorchThreads(1);
   DetectorConfig c3 = toy::tinyDetectorConfig(), c4 = c3;
   c4.encoderStages = 4;
   torch::manual_seed(1);
   DetectorNet net3(c3), net4(c4);
-  net3->eval();
-  net4->eval();
   // Same output shapes: the heads run at stride 4 whatever the encoder's depth.
-  auto color = torch::randn({1, 3, c3.inputHeight, c3.inputWidth}), depth = torch::randn({1, 2, c3.inputHeight, c3.inputWidth});
-  auto out3 = net3->forward(color, depth), out4 = net4->forward(color, depth);
-  EXPECT_EQ(out4.heatmapLogits.sizes(), out3.heatmapLogits.sizes());
-  EXPECT_EQ(out4.codes.sizes(), out3.codes.sizes());
-  EXPECT_EQ(out4.segLocalLogits.sizes(), out3.segLocalLogits.sizes());
+  expectSameOutputShapes(net3, net4, c3);
   // Every tensor of the 3-stage network exists with the same shape in the 4-stage one, so the
   // module names (and the shipped 3-stage weights) are unchanged by the option.
   auto p4 = net4->named_parameters(true);
@@ -175,13 +183,7 @@ TEST(DetectorNetwork, ANarrowerDecoderKeepsTheOutputShapesAndCostsFewerFlops) {
   narrow.decoderWidth = wide.resolvedDecoderWidth() / 2;
   torch::manual_seed(1);
   DetectorNet netWide(wide), netNarrow(narrow);
-  netWide->eval();
-  netNarrow->eval();
-  auto color = torch::randn({1, 3, wide.inputHeight, wide.inputWidth}), depth = torch::randn({1, 2, wide.inputHeight, wide.inputWidth});
-  auto a = netWide->forward(color, depth), b = netNarrow->forward(color, depth);
-  EXPECT_EQ(b.heatmapLogits.sizes(), a.heatmapLogits.sizes());
-  EXPECT_EQ(b.codes.sizes(), a.codes.sizes());
-  EXPECT_EQ(b.segGlobalLogits.sizes(), a.segGlobalLogits.sizes());
+  expectSameOutputShapes(netWide, netNarrow, wide);
   EXPECT_EQ(netNarrow->named_parameters(true)["up2.conv.conv.weight"].size(0), narrow.decoderWidth);
   EXPECT_LT(measureDetectorFlops(netNarrow, narrow), measureDetectorFlops(netWide, wide));
 }
