@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   app.add_option("--assets", options.assets,
                  "Take the models from this folder (detector/, pose/, field/model, field/field.dtfw); default: "
                  "the assets folder found beside the program or the working folder");
+  app.add_option("--detector", options.detector,
+                 "Take the detector from this model folder instead (e.g. assets/detector_v5, the slower, more "
+                 "accurate one)");
   app.add_option("--image", options.imageMode, "Image panel mode")->check(CLI::IsMember({"color", "depth"}));
   try {
     app.parse(argc, argv);

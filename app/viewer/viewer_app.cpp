@@ -53,7 +53,13 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   std::error_code ec;
   if (!options_.assets.empty() && !std::filesystem::is_directory(options_.assets, ec))
     state_.error = options_.assets + ": --assets must be a folder holding detector/, pose/ and field/";
-  const ModelFolders folders = options_.assets.empty() ? findModelFolders() : modelFoldersIn(options_.assets);
+  ModelFolders folders = options_.assets.empty() ? findModelFolders() : modelFoldersIn(options_.assets);
+  if (!options_.detector.empty()) {
+    if (!std::filesystem::exists(std::filesystem::path(options_.detector) / "detector.pt", ec))
+      state_.error = options_.detector + ": --detector must be a detector model folder (no detector.pt in it)";
+    else
+      folders.detector = options_.detector;
+  }
   detection_ = std::make_unique<DetectionJob>(folders);
   loadFieldWeights(state_, folders);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");

@@ -24,6 +24,7 @@ struct ViewerOptions {
   float sliceZ = -1.f;          // >= -0.55: the interpolation shows the SDF slice at this z
   bool bench = false;           // print frame, re-mesh and Detect timings (median) and quit
   std::string assets;           // models from this assets folder (detector/, pose/, field/); empty: found like the demo
+  std::string detector;         // this detector model folder instead of the assets' detector/ (e.g. assets/detector_v5)
 };
 
 // "1280x800" -> width, height; throws std::invalid_argument otherwise.

@@ -34,6 +34,14 @@ Field field(T DetectorConfig::*member, double lo, double hi) {
           [member](const DetectorConfig& c) { return nlohmann::json(c.*member); }};
 }
 
+Field flag(bool DetectorConfig::*member) {
+  return {[member](const nlohmann::json& v, DetectorConfig& c, const std::string& where) {
+            if (!v.is_boolean()) throw InputError(where, "must be true or false, got " + v.dump());
+            c.*member = v.get<bool>();
+          },
+          [member](const DetectorConfig& c) { return nlohmann::json(c.*member); }};
+}
+
 // An object {"bottle": m, ..., "mug": m} (absent categories stay 0), or one number for all.
 Field perCategoryMetres(std::array<double, 6> DetectorConfig::*member) {
   return {[member](const nlohmann::json& v, DetectorConfig& c, const std::string& where) {
@@ -68,6 +76,8 @@ const std::map<std::string, Field>& fields() {
       {"inputHeight", field(&DetectorConfig::inputHeight, 32, 4096)},
       {"baseWidth", field(&DetectorConfig::baseWidth, 2, 256)},
       {"decoderWidth", field(&DetectorConfig::decoderWidth, 0, 1024)},
+      {"decoderFusionKernel", field(&DetectorConfig::decoderFusionKernel, 1, 3)},
+      {"separableHeads", flag(&DetectorConfig::separableHeads)},
       {"encoderStages", field(&DetectorConfig::encoderStages, 3, 4)},
       {"codeSize", field(&DetectorConfig::codeSize, 1, 1024)},
       {"depthMeanM", field(&DetectorConfig::depthMeanM, 0.0, 100.0)},
@@ -110,6 +120,7 @@ DetectorConfig detectorConfigFromJson(const nlohmann::json& j, const std::string
     throw InputError(where, "inputWidth and inputHeight must be multiples of " + std::to_string(divisor) + " (2^" +
                                 std::to_string(c.encoderStages) + " for " + std::to_string(c.encoderStages) +
                                 " encoder stages)");
+  if (c.decoderFusionKernel == 2) throw InputError(where + " field 'decoderFusionKernel'", "must be 1 or 3, got 2");
   c.decoderWidth = c.resolvedDecoderWidth();  // written back explicitly
   return c;
 }

@@ -21,6 +21,14 @@ struct DetectorConfig {
   // v1-v5. The stride-4 convolutions are most of the detector's cost: 32 instead of 64 cuts
   // its multiply-adds by more than half.
   int decoderWidth = 0;
+  // Kernel of the first stride-4 convolution (up1), which merges the upsampled stride-8 map
+  // (8w channels) with the stride-4 map (4w): 3 (detectors v1-v5) or 1. With 12w input channels
+  // its 3x3 version is the detector's single most expensive layer; the 3x3 after it (up2) keeps
+  // the spatial context.
+  int decoderFusionKernel = 3;
+  // The two heads' hidden 3x3 convolutions as a depthwise 3x3 followed by a pointwise 1x1 (a
+  // factorised 3x3, about 1/7 of the multiply-adds at 64 channels) instead of a full 3x3.
+  bool separableHeads = false;
   // Stride-2 encoder stages per stream: 3 (detectors v1-v4) or 4 (a stride-16 stage whose
   // receptive field covers a whole object at 320x240; its map is merged back into stride 8).
   int encoderStages = 3;

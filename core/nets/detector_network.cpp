@@ -21,10 +21,13 @@ void MacCounter::add(int64_t n) {
   if (activeCounter) activeCounter->macs_ += n;
 }
 
-CountedConvImpl::CountedConvImpl(int in, int out, int kernel, int stride, bool bias)
-    : macsPerOutputPixel_(int64_t(in) * out * kernel * kernel) {
-  conv = register_module(
-      "conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, kernel).stride(stride).padding(kernel / 2).bias(bias)));
+CountedConvImpl::CountedConvImpl(int in, int out, int kernel, int stride, bool bias, int groups)
+    : macsPerOutputPixel_(int64_t(in / groups) * out * kernel * kernel) {
+  conv = register_module("conv", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, kernel)
+                                                       .stride(stride)
+                                                       .padding(kernel / 2)
+                                                       .groups(groups)
+                                                       .bias(bias)));
 }
 
 torch::Tensor CountedConvImpl::forward(const torch::Tensor& x) {
@@ -88,12 +91,18 @@ DetectorNetImpl::DetectorNetImpl(const DetectorConfig& config)
   // Upsampling stage: the stride-8 map (8w channels) x2, concatenated with the stride-4 fused map
   // (4w channels); the decoder and the heads' hidden layers are D wide.
   const int D = config.resolvedDecoderWidth();
-  up1_ = register_module("up1", ConvBnRelu(8 * w + 4 * w, D, 1));
+  up1_ = register_module("up1", ConvBnRelu(8 * w + 4 * w, D, 1, config.decoderFusionKernel));
   up2_ = register_module("up2", ConvBnRelu(D, D, 1));
-  heatHidden_ = register_module("heatHidden", CountedConv(D, D, 3, 1, true));
+  // A separable hidden layer: depthwise 3x3 (no bias: the pointwise one's absorbs it), then 1x1.
+  const int hiddenKernel = config.separableHeads ? 1 : 3;
+  if (config.separableHeads) {
+    heatDepthwise_ = register_module("heatDepthwise", CountedConv(D, D, 3, 1, false, D));
+    codeDepthwise_ = register_module("codeDepthwise", CountedConv(D, D, 3, 1, false, D));
+  }
+  heatHidden_ = register_module("heatHidden", CountedConv(D, D, hiddenKernel, 1, true));
   heatOut_ = register_module("heatOut", CountedConv(D, kNumCategories, 1, 1, true));
   segGlobal_ = register_module("segGlobal", CountedConv(D, 1, 1, 1, true));
-  codeHidden_ = register_module("codeHidden", CountedConv(D, D, 3, 1, true));
+  codeHidden_ = register_module("codeHidden", CountedConv(D, D, hiddenKernel, 1, true));
   codeOut_ = register_module("codeOut", CountedConv(D, config.codeSize, 1, 1, true));
   segLocal_ = register_module("segLocal", CountedConv(D, 1, 1, 1, true));
   // CenterNet's prior: start every heatmap score near 0.1 so the focal loss is not swamped.
@@ -125,10 +134,13 @@ DetectorOutput DetectorNetImpl::forward(const torch::Tensor& color, const torch:
     return F::interpolate(x, F::InterpolateFuncOptions().size(inputSize).mode(torch::kBilinear).align_corners(false));
   };
   DetectorOutput out;
-  auto heat = torch::relu(heatHidden_->forward(features));
+  auto hidden = [&](CountedConv& depthwise, CountedConv& conv) {
+    return torch::relu(conv->forward(depthwise ? depthwise->forward(features) : features));
+  };
+  auto heat = hidden(heatDepthwise_, heatHidden_);
   out.heatmapLogits = heatOut_->forward(heat);
   out.segGlobalLogits = upsample(segGlobal_->forward(heat));
-  auto code = torch::relu(codeHidden_->forward(features));
+  auto code = hidden(codeDepthwise_, codeHidden_);
   out.codes = codeOut_->forward(code);
   out.segLocalLogits = upsample(segLocal_->forward(code));
   return out;

@@ -4,7 +4,8 @@
 // every stage that re-styles the RGB features with statistics predicted from the depth features,
 // the two streams concatenated, a top-down path back to output stride 4 (a 4th stage's stride-16
 // map is upsampled and merged into stride 8 by a 1x1 conv; then the stride-8 map is upsampled and
-// merged with stride 4), and three heads:
+// merged with stride 4; the first conv of that merge is 3x3 or, with decoderFusionKernel 1, 1x1),
+// and three heads (their hidden 3x3 layers full or, with separableHeads, depthwise + pointwise):
 //   heatmap   Y: one channel per category (logits; sigmoid gives CenterNet scores),
 //   codes     V: the deformation-feature map, codeSize channels,
 //   masks     S = sigmoid(S_g) * sigmoid(S_l): S_g from the heatmap branch, S_l from the code
@@ -33,10 +34,10 @@ class MacCounter {
   MacCounter* previous_ = nullptr;
 };
 
-// Conv2d that reports its MACs to an active MacCounter.
+// Conv2d that reports its MACs to an active MacCounter (groups = in: a depthwise convolution).
 class CountedConvImpl : public torch::nn::Module {
  public:
-  CountedConvImpl(int in, int out, int kernel, int stride, bool bias);
+  CountedConvImpl(int in, int out, int kernel, int stride, bool bias, int groups = 1);
   torch::Tensor forward(const torch::Tensor& x);
   torch::nn::Conv2d conv{nullptr};
 
@@ -101,6 +102,8 @@ class DetectorNetImpl : public torch::nn::Module {
   ConvBnRelu up1_{nullptr}, up2_{nullptr};
   CountedConv heatHidden_{nullptr}, heatOut_{nullptr}, segGlobal_{nullptr};
   CountedConv codeHidden_{nullptr}, codeOut_{nullptr}, segLocal_{nullptr};
+  // With separableHeads: the depthwise 3x3 before each hidden layer, which is then a 1x1.
+  CountedConv heatDepthwise_{nullptr}, codeDepthwise_{nullptr};
 };
 TORCH_MODULE(DetectorNet);
 

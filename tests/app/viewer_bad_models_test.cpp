@@ -92,5 +92,27 @@ TEST(ViewerBadModel, AMissingAssetsFolderIsAnError) {
   EXPECT_NE(app.state().error.find("/nonexistent/assets"), std::string::npos) << app.state().error;
 }
 
+TEST(ViewerBadModel, ADetectorFolderWithoutWeightsIsAnErrorNamingIt) {
+  ViewerOptions options;
+  options.headless = true;
+  options.noDemo = true;
+  options.detector = (kAssets / "pose").string();  // a model folder, but not a detector's
+  ViewerApp app(options, false);
+  EXPECT_NE(app.state().error.find(options.detector), std::string::npos) << app.state().error;
+  EXPECT_NE(app.state().error.find("--detector"), std::string::npos) << app.state().error;
+}
+
+// The other shipped detector, chosen by --detector, runs Detect on the demo frame.
+TEST(ViewerDetectorOption, TheKeptV5DetectorRunsDetect) {
+  ViewerOptions options;
+  options.headless = true;
+  options.detector = (kAssets / "detector_v5").string();
+  options.framePrefix = (kAssets / "demo/clean/0000").string();
+  options.detect = true;
+  ViewerApp app(options, false);
+  EXPECT_TRUE(app.state().error.empty()) << app.state().error;
+  EXPECT_FALSE(app.state().predictions.empty());
+}
+
 }  // namespace
 }  // namespace dtf::viewer

@@ -188,6 +188,31 @@ TEST(DetectorNetwork, ANarrowerDecoderKeepsTheOutputShapesAndCostsFewerFlops) {
   EXPECT_LT(measureDetectorFlops(netNarrow, narrow), measureDetectorFlops(netWide, wide));
 }
 
+// decoderFusionKernel 1 and separableHeads: the same outputs from fewer multiply-adds, with the
+// layers they name (a 1x1 up1; a depthwise 3x3, one filter per channel, before 1x1 hidden layers).
+TEST(DetectorNetwork, ALightDecoderKeepsTheOutputShapesAndCostsFewerFlops) {
+  configureTorchThreads(1);
+  DetectorConfig dense = toy::tinyDetectorConfig(), light = dense;
+  light.decoderFusionKernel = 1;
+  light.separableHeads = true;
+  torch::manual_seed(1);
+  DetectorNet netDense(dense), netLight(light);
+  expectSameOutputShapes(netDense, netLight, dense);
+  auto p = netLight->named_parameters(true);
+  const int64_t D = dense.resolvedDecoderWidth();
+  EXPECT_EQ(p["up1.conv.conv.weight"].sizes(), (std::vector<int64_t>{D, 12 * dense.baseWidth, 1, 1}));
+  for (const std::string head : {"heat", "code"}) {
+    EXPECT_EQ(p[head + "Depthwise.conv.weight"].sizes(), (std::vector<int64_t>{D, 1, 3, 3})) << head;
+    EXPECT_EQ(p[head + "Hidden.conv.weight"].sizes(), (std::vector<int64_t>{D, D, 1, 1})) << head;
+  }
+  EXPECT_FALSE(netDense->named_parameters(true).contains("heatDepthwise.conv.weight"));
+  // The counter must charge a depthwise 3x3 9 multiply-adds per output value, not 9 x D: the
+  // saving is exactly the two hidden layers' and up1's.
+  const int64_t pixels = int64_t(dense.outputWidth()) * dense.outputHeight();
+  const int64_t saved = pixels * (2 * (D * D * 9 - (D * 9 + D * D)) + 12 * dense.baseWidth * D * 8);
+  EXPECT_EQ(measureDetectorFlops(netDense, dense) - measureDetectorFlops(netLight, light), 2 * saved);
+}
+
 TEST(DetectorSegmentation, FocalLossMatchesTheFormulaOnOnePixel) {
   // One keypoint (target 1, p = 0.5) and one negative (target 0.5, p = 0.25).
   auto logits = torch::tensor({0.0f, std::log(0.25f / 0.75f)});
@@ -270,6 +295,19 @@ TEST(DetectorConfig, RoundTripsAndRejectsTyposAndBadValues) {
   EXPECT_EQ(detectorConfigToJson(old)["decoderWidth"], 48);
   EXPECT_EQ(detectorConfigFromJson({{"baseWidth", 12}, {"decoderWidth", 20}}, "x.json").decoderWidth, 20);
   EXPECT_THROW(detectorConfigFromJson({{"decoderWidth", -1}}, "x.json"), dtf::InputError);
+  // The light decoder's two switches: absent, they are v1-v5's 3x3 merge and full 3x3 heads.
+  EXPECT_EQ(old.decoderFusionKernel, 3);
+  EXPECT_FALSE(old.separableHeads);
+  c.decoderFusionKernel = 1;
+  c.separableHeads = true;
+  back = detectorConfigFromJson(detectorConfigToJson(c), "test");
+  EXPECT_EQ(back.decoderFusionKernel, 1);
+  EXPECT_TRUE(back.separableHeads);
+  c = DetectorConfig{};
+  for (int k : {0, 2, 5})
+    EXPECT_THROW(detectorConfigFromJson({{"decoderFusionKernel", k}}, "x.json"), dtf::InputError) << k;
+  EXPECT_THROW(detectorConfigFromJson({{"separableHeads", 1}}, "x.json"), dtf::InputError);
+  EXPECT_THROW(detectorConfigFromJson({{"separableHeads", "yes"}}, "x.json"), dtf::InputError);
   c.encoderStages = 4;
   EXPECT_EQ(detectorConfigFromJson(detectorConfigToJson(c), "test").encoderStages, 4);
   EXPECT_EQ(DetectorConfig{}.encoderStages, 3);  // the configs of detectors v1-v4 name no stage count
