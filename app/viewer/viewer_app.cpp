@@ -55,10 +55,10 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     state_.error = options_.assets + ": --assets must be a folder holding detector/, pose/ and field/";
   ModelFolders folders = options_.assets.empty() ? findModelFolders() : modelFoldersIn(options_.assets);
   if (!options_.detector.empty()) {
-    if (!std::filesystem::exists(std::filesystem::path(options_.detector) / "detector.pt", ec))
+    // Taken even when wrong, so that Detect reports it too instead of quietly using the default.
+    folders.detector = options_.detector;
+    if (!std::filesystem::exists(folders.detector / "detector.pt", ec))
       state_.error = options_.detector + ": --detector must be a detector model folder (no detector.pt in it)";
-    else
-      folders.detector = options_.detector;
   }
   detection_ = std::make_unique<DetectionJob>(folders);
   loadFieldWeights(state_, folders);

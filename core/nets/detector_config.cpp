@@ -1,8 +1,10 @@
 #include "core/nets/detector_config.h"
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <vector>
 
 #include "core/common/atomic_file.h"
 #include "core/common/category.h"
@@ -30,6 +32,20 @@ Field field(T DetectorConfig::*member, double lo, double hi) {
               throw InputError(where, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
                                           v.dump());
             c.*member = v.get<T>();
+          },
+          [member](const DetectorConfig& c) { return nlohmann::json(c.*member); }};
+}
+
+// An integer that must be one of `allowed`.
+Field oneOf(int DetectorConfig::*member, std::vector<int> allowed) {
+  return {[member, allowed](const nlohmann::json& v, DetectorConfig& c, const std::string& where) {
+            if (v.is_number_integer() && std::find(allowed.begin(), allowed.end(), v.get<int>()) != allowed.end()) {
+              c.*member = v.get<int>();
+              return;
+            }
+            std::string list;
+            for (int x : allowed) list += (list.empty() ? "" : " or ") + std::to_string(x);
+            throw InputError(where, "must be " + list + ", got " + v.dump());
           },
           [member](const DetectorConfig& c) { return nlohmann::json(c.*member); }};
 }
@@ -76,7 +92,7 @@ const std::map<std::string, Field>& fields() {
       {"inputHeight", field(&DetectorConfig::inputHeight, 32, 4096)},
       {"baseWidth", field(&DetectorConfig::baseWidth, 2, 256)},
       {"decoderWidth", field(&DetectorConfig::decoderWidth, 0, 1024)},
-      {"decoderFusionKernel", field(&DetectorConfig::decoderFusionKernel, 1, 3)},
+      {"decoderFusionKernel", oneOf(&DetectorConfig::decoderFusionKernel, {1, 3})},
       {"separableHeads", flag(&DetectorConfig::separableHeads)},
       {"encoderStages", field(&DetectorConfig::encoderStages, 3, 4)},
       {"codeSize", field(&DetectorConfig::codeSize, 1, 1024)},
@@ -120,7 +136,6 @@ DetectorConfig detectorConfigFromJson(const nlohmann::json& j, const std::string
     throw InputError(where, "inputWidth and inputHeight must be multiples of " + std::to_string(divisor) + " (2^" +
                                 std::to_string(c.encoderStages) + " for " + std::to_string(c.encoderStages) +
                                 " encoder stages)");
-  if (c.decoderFusionKernel == 2) throw InputError(where + " field 'decoderFusionKernel'", "must be 1 or 3, got 2");
   c.decoderWidth = c.resolvedDecoderWidth();  // written back explicitly
   return c;
 }
