@@ -21,6 +21,13 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --category-check maybe --threads 1)
   dtf_bad_input(eval_refine_steps_zero "--refine-steps" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
                 --refine 2 --refine-steps 0 --out ${DTF_BAD}/e.json --threads 1)
+  dtf_bad_input(point_classifier_unknown "--point-classifier" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --point-classifier sometimes --threads 1)
+  dtf_bad_input(missing_classifier "nowhere/classifier_manifest.json" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --pose ${DTF_ASSETS}/pose --field ${DTF_ASSETS}/field/model
+                --classifier ${DTF_BAD}/nowhere --out ${DTF_BAD}/r.json --threads 1)
+  dtf_bad_input(train_classifier_without_scenes "scenes/train" $<TARGET_FILE:dtf> train classifier --data ${DTF_BAD}/empty-set
+                --config ${DTF_ASSETS}/classifier/tiny.json --out ${DTF_BAD}/cls --threads 1)
   dtf_bad_input(heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
                 --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --heading-check perhaps --threads 1)
   dtf_bad_input(eval_heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline

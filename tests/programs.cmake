@@ -42,14 +42,29 @@ if(TARGET dtf_core_tests)
 endif()
 
 if(TARGET dtf)
-  # `dtf bench` end to end with the category and heading checks on the demo frames: the command
-  # runs and reports both checks' stages (their timings are printed, never asserted).
+  # `dtf bench` end to end with the point classifier and the category and heading checks on the
+  # demo frames: the command runs and reports each one's stage (timings printed, never asserted).
   add_test(NAME cli.bench_end_to_end_with_checks
            COMMAND $<TARGET_FILE:dtf> bench --frames ${PROJECT_SOURCE_DIR}/assets/demo/clean --end-to-end-only
                    --category-check on --heading-check on --repeats 1 --threads 1
                    --detector ${PROJECT_SOURCE_DIR}/assets/detector --pose ${PROJECT_SOURCE_DIR}/assets/pose
-                   --field ${PROJECT_SOURCE_DIR}/assets/field/model)
+                   --field ${PROJECT_SOURCE_DIR}/assets/field/model --classifier ${PROJECT_SOURCE_DIR}/assets/classifier)
   set_tests_properties(cli.bench_end_to_end_with_checks PROPERTIES TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
-                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*category check [0-9.]+ ms/frame, heading check [0-9.]+ ms/frame")
+                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*point classifier [0-9.]+ ms/frame.*category check [0-9.]+ ms/frame, heading check [0-9.]+ ms/frame")
+endif()
+
+if(TARGET dtf)
+  # `dtf train classifier` with the tiny config on the clean demo frames (seen as a data set's
+  # train split), then `dtf detect` with the classifier it wrote: the command line end to end.
+  set(DTF_CLS ${CMAKE_CURRENT_BINARY_DIR}/classifier-cli)
+  add_test(NAME cli.train_classifier_then_detect
+           COMMAND bash -c "set -e; rm -rf '${DTF_CLS}'; mkdir -p '${DTF_CLS}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_CLS}/set/scenes/train'
+             '$<TARGET_FILE:dtf>' train classifier --data '${DTF_CLS}/set' --validation '${DTF_CLS}/set' --validation-split train --config '${PROJECT_SOURCE_DIR}/assets/classifier/tiny.json' --out '${DTF_CLS}/model' --steps 6 --threads 1
+             test -s '${DTF_CLS}/model/classifier_manifest.json' && test -s '${DTF_CLS}/model/log.csv' && test -s '${DTF_CLS}/model/loss_curve.png'
+             '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --model '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${DTF_CLS}/model' --out '${DTF_CLS}/r.json' --threads 1
+             grep -q '\"category\"' '${DTF_CLS}/r.json'")
+  set_tests_properties(cli.train_classifier_then_detect PROPERTIES TIMEOUT 180
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
+                       PASS_REGULAR_EXPRESSION "validation: [0-9]+ clouds, accuracy")
 endif()

@@ -1,10 +1,10 @@
 // `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]
-// [--heading-check M]`: how fast
-// the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
+// [--heading-check M] [--point-classifier on|off]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
 // runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
 // FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
 // time them per object. Medians over all runs. BENCH.json:
-//   {"fps_end_to_end":, "stages_ms": {"detector", "peaks", "pose_per_object", "code_inference_per_object",
+//   {"fps_end_to_end":, "stages_ms": {"detector", "peaks", "point_classifier" (per frame), "pose_per_object",
+//    "code_inference_per_object",
 //    "category_check", "heading_check" (per frame, 0 unless --category-check / --heading-check on),
 //    "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
 #include <algorithm>
@@ -33,6 +33,7 @@ struct BenchArgs {
   int repeats = 5, refine = 2, threads = 0;
   std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
   std::string headingCheck = "auto";   // the same
+  std::string pointClassifier = "on", classifier = "assets/classifier";
   bool endToEndOnly = false;           // skip the optional stages' pass (it takes minutes)
 };
 
@@ -61,7 +62,7 @@ std::vector<std::string> framesToBenchmark(const std::string& folder) {
 
 void runBench(const BenchArgs& a) {
   // A bad mode fails before the models load.
-  const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0);
+  const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0, a.pointClassifier == "on");
   const bool headingCheck = nets::headingCheckEnabled(a.headingCheck, 0);
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
@@ -70,9 +71,10 @@ void runBench(const BenchArgs& a) {
   nets::FieldModel field = nets::loadFieldModel(a.field, device);
   std::vector<std::string> prefixes = framesToBenchmark(a.frames);
 
-  std::vector<double> det, peaks, posePerObject, check, heading, endToEnd, refine, code, mesh;
+  std::vector<double> det, peaks, classifier, posePerObject, check, heading, endToEnd, refine, code, mesh;
   int width = 0, height = 0, objects = 0;
   nets::PipelineOptions plain;
+  plain.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifier);
   plain.categoryCheck.enabled = categoryCheck;
   if (plain.categoryCheck.enabled) plain.categoryCheck.shapes = nets::categoryShapeSet(field);
   plain.headingCheck.enabled = headingCheck;
@@ -92,6 +94,7 @@ void runBench(const BenchArgs& a) {
       endToEnd.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       det.push_back(res.timing.detectorMs);
       peaks.push_back(res.timing.peaksMs);
+      classifier.push_back(res.timing.classifierMs);
       check.push_back(res.timing.categoryMs);
       heading.push_back(res.timing.headingMs);
       if (r == 0) objects += res.timing.objects;
@@ -110,6 +113,7 @@ void runBench(const BenchArgs& a) {
                       {"stages_ms",
                        {{"detector", median(det)},
                         {"peaks", median(peaks)},
+                        {"point_classifier", median(classifier)},
                         {"pose_per_object", median(posePerObject)},
                         {"category_check", median(check)},
                         {"heading_check", median(heading)},
@@ -118,6 +122,7 @@ void runBench(const BenchArgs& a) {
                         {"refinement_per_object", median(refine)},
                         {"end_to_end", e2e}}},
                       {"refine_iterations", a.refine},
+                      {"point_classifier", plain.pointCategory.classifier != nullptr},
                       {"category_check", plain.categoryCheck.enabled},
                       {"heading_check", plain.headingCheck.enabled},
                       {"threads", torch::get_num_threads()},
@@ -130,8 +135,9 @@ void runBench(const BenchArgs& a) {
   std::cout << std::fixed << std::setprecision(2) << "end to end (detector + peaks + pose): " << e2e << " ms = "
             << j["fps_end_to_end"].get<double>() << " FPS at " << width << "x" << height << ", " << torch::get_num_threads()
             << " thread(s)\n"
-            << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms, pose " << median(posePerObject)
-            << " ms/object";
+            << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms";
+  if (plain.pointCategory.classifier) std::cout << ", point classifier " << median(classifier) << " ms/frame";
+  std::cout << ", pose " << median(posePerObject) << " ms/object";
   if (plain.categoryCheck.enabled) std::cout << ", category check " << median(check) << " ms/frame";
   if (plain.headingCheck.enabled) std::cout << ", heading check " << median(heading) << " ms/frame";
   std::cout << "\n";
@@ -159,6 +165,10 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--heading-check", args->headingCheck,
                   "auto, on or off: the heading check in the end-to-end runs (auto: off, as they do not refine)")
       ->capture_default_str();
+  cmd->add_option("--point-classifier", args->pointClassifier, "on or off: the point classifier in every run")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--classifier", args->classifier, "point classifier folder")->capture_default_str();
   cmd->add_option("--detector", args->detector, "detector model folder")->capture_default_str();
   cmd->add_option("--pose", args->pose, "pose model folder")->capture_default_str();
   cmd->add_option("--field", args->field, "field model folder")->capture_default_str();

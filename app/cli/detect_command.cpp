@@ -41,6 +41,7 @@ struct DetectArgs {
   int refine = 0;
   bool noPose = false;
   std::string categoryCheck = "auto", headingCheck = "auto";
+  std::string pointClassifier = "on", classifierModel = "assets/classifier";
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
@@ -69,7 +70,8 @@ class OwnedPoseStage : public nets::DetectionStage {
   static nets::PipelineOptions options(const DetectArgs& a) {
     nets::PipelineOptions o;
     o.refineIterations = a.refine;
-    o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine);
+    o.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifierModel);
+    o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pointCategory.classifier != nullptr);
     o.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
     return o;
   }
@@ -156,8 +158,14 @@ void registerDetect(CLI::App& app) {
   cmd->add_option("--field", args->fieldModel, "field model folder (codes, refinement, meshes)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
       ->capture_default_str();
+  cmd->add_option("--point-classifier", args->pointClassifier,
+                  "on or off: the point classifier's opinion on each detection's category from its masked depth, "
+                  "before the pose (objects it renames keep the detector's in \"detected_category\")")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--classifier", args->classifierModel, "point classifier folder")->capture_default_str();
   cmd->add_option("--category-check", args->categoryCheck,
-                  "auto (on with --refine), on or off: a second opinion on each detection's category from the fit "
+                  "auto (on with --refine when the point classifier is off), on or off: a second opinion on each detection's category from the fit "
                   "of the plausible categories' shapes (about 70 ms per object; objects it renames keep the "
                   "detector's in \"detected_category\")")
       ->check(CLI::IsMember({"auto", "on", "off"}))

@@ -38,6 +38,8 @@ struct EvalArgs {
   int refine = 0;
   int refineSteps = nets::SdfAlignmentOptions{}.steps, refinePoints = nets::SdfAlignmentOptions{}.maxPoints;
   bool noChamfer = false;
+  std::string pointClassifier = "on", pointClassifierModel = "assets/classifier";
+  float pointClassifierProbability = nets::PointCategoryOptions{}.minProbability;
   std::string categoryCheck = "auto";
   float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
   float categoryMinScore = nets::CategoryCheckOptions{}.minHeatmapScore;
@@ -99,7 +101,12 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   o.pipeline.refineIterations = a.refine;
   o.pipeline.refine.alignment.steps = a.refineSteps;
   o.pipeline.refine.alignment.maxPoints = a.refinePoints;
-  o.pipeline.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine);
+  // Ground-truth masks come with the true categories: nothing for the classifier to correct.
+  o.pipeline.pointCategory.classifier =
+      a.masks == "gt" ? nullptr : nets::pointClassifierFor(a.pointClassifier, a.pointClassifierModel);
+  o.pipeline.pointCategory.minProbability = a.pointClassifierProbability;
+  o.pipeline.categoryCheck.enabled =
+      nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pipeline.pointCategory.classifier != nullptr);
   o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
   o.pipeline.categoryCheck.minHeatmapScore = a.categoryMinScore;
   if (o.pipeline.categoryCheck.enabled) o.pipeline.categoryCheck.shapes = nets::categoryShapeSet(field);
@@ -131,6 +138,9 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["refine_iterations"] = a.refine;
   j["refine_steps"] = a.refineSteps;
   j["refine_points"] = a.refinePoints;
+  j["point_classifier"] = {{"enabled", o.pipeline.pointCategory.classifier != nullptr},
+                           {"model", o.pipeline.pointCategory.classifier ? a.pointClassifierModel : ""},
+                           {"min_probability", a.pointClassifierProbability}};
   j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
                          {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
                          {"min_heatmap_score", o.pipeline.categoryCheck.minHeatmapScore}};
@@ -193,8 +203,19 @@ void registerEval(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
   cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
+  cmd->add_option("--point-classifier", args->pointClassifier,
+                  "stage pipeline: on or off: the point classifier's opinion on each detection's category, before the pose "
+                  "(off with --masks gt, which carry the true categories)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--point-classifier-model", args->pointClassifierModel, "stage pipeline: point classifier folder")
+      ->capture_default_str();
+  cmd->add_option("--point-classifier-probability", args->pointClassifierProbability,
+                  "stage pipeline: rename a detection when the classifier gives another category at least this")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--category-check", args->categoryCheck,
-                  "stage pipeline: auto (on with --refine), on or off: a second opinion on the detector's category "
+                  "stage pipeline: auto (on with --refine when the point classifier is off), on or off: a second opinion on the detector's category "
                   "from the fit of each plausible category's shapes to the points")
       ->capture_default_str();
   cmd->add_option("--category-switch-ratio", args->categorySwitchRatio,

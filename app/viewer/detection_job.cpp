@@ -16,6 +16,7 @@ struct DetectionJob::Models {
   nets::DetectorModel detector;
   nets::PoseNetwork pose;
   nets::FieldModel field;
+  std::shared_ptr<nets::PointClassifier> classifier;  // null without a classifier folder
 };
 
 ModelFolders findModelFolders() {
@@ -25,7 +26,7 @@ ModelFolders findModelFolders() {
 }
 
 ModelFolders modelFoldersIn(const std::filesystem::path& assets) {
-  return {assets / "detector", assets / "pose", assets / "field" / "model"};
+  return {assets / "detector", assets / "pose", assets / "field" / "model", assets / "classifier"};
 }
 
 std::string missingModels(const ModelFolders& f) {
@@ -34,6 +35,8 @@ std::string missingModels(const ModelFolders& f) {
   if (!std::filesystem::exists(f.detector / "detector.pt")) missing += " detector (" + f.detector.string() + ")";
   if (!std::filesystem::exists(f.pose / "pose_manifest.json")) missing += " pose (" + f.pose.string() + ")";
   if (!std::filesystem::exists(f.field / "manifest.json")) missing += " field (" + f.field.string() + ")";
+  if (!f.classifier.empty() && !std::filesystem::exists(f.classifier / "classifier_manifest.json"))
+    missing += " point classifier (" + f.classifier.string() + ")";
   return missing.empty() ? "" : "Detect needs trained models; missing:" + missing + ". See assets/*/COMMAND.md.";
 }
 
@@ -79,15 +82,18 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
       if (!missing.empty()) throw InputError("", missing);
       // One torch thread: the other core keeps the window drawing.
       nets::configureTorchThreads(1);
-      models_ = std::make_unique<Models>(Models{nets::DetectorModel::load(folders_.detector, torch::kCPU),
-                                                nets::loadPoseModel(folders_.pose), nets::loadFieldModel(folders_.field)});
+      models_ = std::make_unique<Models>(Models{
+          nets::DetectorModel::load(folders_.detector, torch::kCPU), nets::loadPoseModel(folders_.pose),
+          nets::loadFieldModel(folders_.field),
+          folders_.classifier.empty() ? nullptr : nets::pointClassifierFor("on", folders_.classifier.string())});
       std::lock_guard<std::mutex> lock(mutex_);
       progress_ = "running the pipeline";
     }
     const auto t1 = std::chrono::steady_clock::now();
     nets::PipelineOptions options;
     options.refineIterations = refineIterations;
-    options.categoryCheck.enabled = nets::categoryCheckEnabled("auto", refineIterations);
+    options.pointCategory.classifier = models_->classifier;
+    options.categoryCheck.enabled = nets::categoryCheckEnabled("auto", refineIterations, options.pointCategory.classifier != nullptr);
     if (options.categoryCheck.enabled && !categoryShapes_) categoryShapes_ = nets::categoryShapeSet(models_->field);
     options.categoryCheck.shapes = categoryShapes_;
     options.headingCheck.enabled = nets::headingCheckEnabled("auto", refineIterations);
@@ -101,6 +107,7 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
     for (const nets::PipelineObject& o : result.objects) {
       PredictedObject p;
       p.category = o.category;
+      p.detectedCategory = o.detectedCategory;
       p.score = o.score;
       p.pose = o.pose;
       p.deformCode = o.deformCode;

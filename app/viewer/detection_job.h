@@ -19,10 +19,12 @@ namespace dtf::viewer {
 
 struct ModelFolders {
   std::filesystem::path detector, pose, field;  // assets/detector, assets/pose, assets/field/model
+  std::filesystem::path classifier;             // assets/classifier; empty: Detect runs without it
 };
 // The shipped models beside the bundled demo (frame_list.h's search); empty paths when not found.
 ModelFolders findModelFolders();
-// The model folders of an assets folder (ASSETS/detector, ASSETS/pose, ASSETS/field/model).
+// The model folders of an assets folder (ASSETS/detector, ASSETS/pose, ASSETS/field/model,
+// ASSETS/classifier).
 ModelFolders modelFoldersIn(const std::filesystem::path& assets);
 // "" when every folder holds a trained model, else what is missing and how to make it.
 std::string missingModels(const ModelFolders& folders);

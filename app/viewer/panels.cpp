@@ -167,7 +167,15 @@ void predictionTable(ViewerState& state) {
     if (ImGui::Selectable(label, state.selectedPrediction == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
       selectPrediction(state, state.selectedPrediction == static_cast<int>(k) ? -1 : static_cast<int>(k));
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(categoryName(p.category).c_str());
+    if (p.category == p.detectedCategory) {
+      ImGui::TextUnformatted(categoryName(p.category).c_str());
+    } else {
+      // Renamed by the point classifier or the category check: say from what.
+      ImGui::Text("%s*", categoryName(p.category).c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the detector said %s; renamed from the shape of its points",
+                          categoryName(p.detectedCategory).c_str());
+    }
     ImGui::TableNextColumn();
     ImGui::Text("%.2f", p.score);
     ImGui::TableNextColumn();

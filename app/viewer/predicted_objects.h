@@ -12,6 +12,7 @@ namespace dtf::viewer {
 
 struct PredictedObject {
   Category category = Category::Bottle;
+  Category detectedCategory = Category::Bottle;  // the detector's, before the pipeline's checks renamed it
   float score = 0;
   ObjectPose pose;
   std::vector<float> deformCode;  // v (the editor starts from it)

@@ -41,8 +41,8 @@ float shapeFitResidual(const field::CategoryShapeSet& shapes, Category category,
   return shapes.bestFitResidual(category, canonical, clamp);
 }
 
-bool categoryCheckEnabled(const std::string& mode, int refineIterations, const std::string& option) {
-  if (mode == "auto") return refineIterations > 0;
+bool categoryCheckEnabled(const std::string& mode, int refineIterations, bool pointClassifier, const std::string& option) {
+  if (mode == "auto") return refineIterations > 0 && !pointClassifier;
   if (mode == "on" || mode == "off") return mode == "on";
   throw InputError(option, "must be auto, on or off, got '" + mode + "'");
 }

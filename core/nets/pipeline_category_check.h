@@ -56,9 +56,13 @@ struct CategoryCandidate {
   float residual = 0;   // shapeFitResidual under that pose
 };
 
-// Whether the check runs, from a command-line mode: "on", "off", or "auto" (on when the pipeline
-// refines, where it costs little). Throws InputError naming `option` for any other mode.
-bool categoryCheckEnabled(const std::string& mode, int refineIterations, const std::string& option = "--category-check");
+// Whether the check runs, from a command-line mode: "on", "off", or "auto": on when the pipeline
+// refines (where it costs little) and the point classifier (pipeline_point_category.h) is off.
+// With the classifier on, the check renamed more objects away from their true category than
+// towards it (session 13, validation, 2 refinement iterations: IoU50 57.0 -> 55.6 clean, 51.9 ->
+// 48.7 real style). Throws InputError naming `option` for any other mode.
+bool categoryCheckEnabled(const std::string& mode, int refineIterations, bool pointClassifier,
+                          const std::string& option = "--category-check");
 
 // The field's category shapes for shapeFitResidual (its weights exported to the plain evaluator).
 std::shared_ptr<const field::CategoryShapeSet> categoryShapeSet(FieldModel& field);

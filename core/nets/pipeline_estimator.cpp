@@ -7,6 +7,7 @@
 #include "core/common/error.h"
 #include "core/nets/field_code_inference.h"
 #include "core/nets/pipeline_object_points.h"
+#include "core/nets/point_classifier_network.h"
 #include "core/nets/pose_inference.h"
 
 namespace dtf::nets {
@@ -31,6 +32,34 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     throw InputError("pose model", "was trained for a field with codes of " + std::to_string(pose->templateCodeDim()) + "/" +
                                        std::to_string(pose->deformationCodeDim()) + " values, this field has " +
                                        std::to_string(field.net->categoryCodes.size(1)) + "/" + std::to_string(vDim));
+  // An object reaches at most half its box diagonal from its centre; 0.75 of the category's
+  // mean diagonal around the median keeps all of it and drops what the mask caught behind it.
+  auto trimRadius = [&](Category c) { return 0.75f * pose->meanSizes()[categoryIndex(c)].norm().item<float>(); };
+  std::vector<std::vector<Eigen::Vector3f>> masked(detections.size());
+  std::vector<Category> named(detections.size());
+  for (size_t k = 0; k < detections.size(); ++k) {
+    named[k] = detections[k].category;
+    if (detections[k].category != Category::Distractor && !detections[k].mask.empty())
+      masked[k] = maskedPoints(frame, detections[k].mask);
+  }
+  if (o.pointCategory.classifier) {
+    auto t = Clock::now();
+    // The classifier sees the points trimmed with the widest category's radius, so that a bottle
+    // the detector called a can is not cut to a can's height before it is looked at.
+    float widest = 0;
+    for (Category c : kCategories) widest = std::max(widest, trimRadius(c));
+    std::vector<std::vector<Eigen::Vector3f>> clouds;
+    std::vector<size_t> which;
+    for (size_t k = 0; k < detections.size(); ++k) {
+      if (static_cast<int>(masked[k].size()) < o.minPoints) continue;
+      clouds.push_back(o.trimMaskBleed ? keepPointsNearMedian(masked[k], widest, static_cast<size_t>(o.minPoints)) : masked[k]);
+      which.push_back(k);
+    }
+    std::vector<CategoryProbabilities> p = classifyPoints(*o.pointCategory.classifier, clouds);
+    for (size_t i = 0; i < which.size(); ++i)
+      named[which[i]] = chooseCategoryByPoints(named[which[i]], p[i], o.pointCategory);
+    res.timing.classifierMs = msSince(t);
+  }
   std::vector<PoseQuery> queries;
   for (size_t k = 0; k < detections.size(); ++k) {
     const Detection& d = detections[k];
@@ -40,13 +69,9 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
       res.dropped.push_back(drop);
       continue;
     }
-    std::vector<Eigen::Vector3f> pts = d.mask.empty() ? std::vector<Eigen::Vector3f>() : maskedPoints(frame, d.mask);
-    // An object reaches at most half its box diagonal from its centre; 0.75 of the category's
-    // mean diagonal around the median keeps all of it and drops what the mask caught behind it.
-    if (o.trimMaskBleed) {
-      const torch::Tensor meanSize = pose->meanSizes()[categoryIndex(d.category)];
-      pts = keepPointsNearMedian(pts, 0.75f * meanSize.norm().item<float>(), static_cast<size_t>(o.minPoints));
-    }
+    const Category category = named[k];
+    std::vector<Eigen::Vector3f> pts = std::move(masked[k]);
+    if (o.trimMaskBleed) pts = keepPointsNearMedian(pts, trimRadius(category), static_cast<size_t>(o.minPoints));
     if (static_cast<int>(pts.size()) < o.minPoints) {
       drop.reason = std::to_string(pts.size()) + " valid depth points under the mask (fewer than " +
                     std::to_string(o.minPoints) + ")";
@@ -54,17 +79,19 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
       continue;
     }
     PipelineObject obj;
-    obj.category = d.category;
+    obj.category = category;
     obj.detectedCategory = d.category;
     obj.score = d.score;
     obj.detection = static_cast<int>(k);
     obj.points = static_cast<int>(pts.size());
-    obj.deformCode = d.code;
+    // The detector's v was read for its own category; a renamed object starts from the template
+    // (keeping the detector's v instead measured no better on validation, session 13).
+    if (category == d.category) obj.deformCode = d.code;
     obj.deformCode.resize(vDim, 0.0f);  // a detector without codes gives the template itself
     PoseQuery q;
-    q.category = d.category;
+    q.category = category;
     q.points = std::move(pts);
-    q.templateCode = tensorToVector(field.net->categoryCodes.index({categoryIndex(d.category)}));
+    q.templateCode = tensorToVector(field.net->categoryCodes.index({categoryIndex(category)}));
     q.deformCode = obj.deformCode;
     queries.push_back(std::move(q));
     res.objects.push_back(std::move(obj));
@@ -133,7 +160,7 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     }
   }
   res.timing.objects = static_cast<int>(res.objects.size());
-  res.timing.totalMs = res.timing.categoryMs + res.timing.poseMs + res.timing.refineMs + res.timing.codeMs + res.timing.meshMs;
+  res.timing.totalMs = res.timing.classifierMs + res.timing.categoryMs + res.timing.poseMs + res.timing.refineMs + res.timing.codeMs + res.timing.meshMs;
   return res;
 }
 

@@ -1,6 +1,6 @@
 // The pose half of the end-to-end pipeline: from a frame's detections (category, score, code v,
 // mask) to each object's pose, size, refined code and, optionally, its mesh. Per object: masked
-// depth -> points -> pose regression (one batched pass for the frame) -> optional category and
+// depth -> points -> optional point classifier (one batched pass) -> pose regression (one batched pass for the frame) -> optional category and
 // heading checks -> optional IR refinement -> optional code inference -> optional mesh from the
 // field code. runPipeline adds the detector.
 #pragma once
@@ -15,6 +15,7 @@
 #include "core/nets/field_query.h"
 #include "core/nets/pipeline_category_check.h"
 #include "core/nets/pipeline_heading_check.h"
+#include "core/nets/pipeline_point_category.h"
 #include "core/nets/pose_network.h"
 #include "core/nets/refine_iterative.h"
 
@@ -26,6 +27,7 @@ struct PipelineOptions {
   int minPoints = 32;        // fewer valid depth points under a mask: the object is dropped
   bool trimMaskBleed = true; // drop masked points far from the object (pipeline_object_points.h)
   bool inferCode = false;    // replace the detector's v by auto-decoding the observed points
+  PointCategoryOptions pointCategory;  // the point classifier's opinion on it, before the pose stage
   CategoryCheckOptions categoryCheck;  // a second opinion on the detector's category
   HeadingCheckOptions headingCheck;    // the heading of cameras, laptops and mugs from their shape's fit
   bool meshes = false;       // extract each object's mesh (canonical frame)
@@ -36,7 +38,7 @@ struct PipelineObject {
   Category category = Category::Bottle;
   float score = 0;
   int detection = -1;       // index into the detections
-  Category detectedCategory = Category::Bottle;  // the detector's, before the category check
+  Category detectedCategory = Category::Bottle;  // the detector's, before the point classifier and the category check
   ObjectPose pose;
   std::vector<float> deformCode;  // v after refinement / inference
   int points = 0;           // valid depth points under the mask
@@ -52,7 +54,7 @@ struct PipelineDrop {
 
 // Per-stage wall times of one frame, milliseconds (sums over the frame's objects).
 struct PipelineTiming {
-  double detectorMs = 0, peaksMs = 0, categoryMs = 0, headingMs = 0, poseMs = 0, codeMs = 0, meshMs = 0, refineMs = 0, totalMs = 0;
+  double detectorMs = 0, peaksMs = 0, classifierMs = 0, categoryMs = 0, headingMs = 0, poseMs = 0, codeMs = 0, meshMs = 0, refineMs = 0, totalMs = 0;
   int objects = 0;
 };
 

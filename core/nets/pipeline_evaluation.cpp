@@ -31,7 +31,7 @@ std::pair<double, double> meanStd(const std::vector<double>& v) {
 }  // namespace
 
 double PipelineEvaluation::fps() const {
-  const double ms = time.detectorMs + time.peaksMs + time.categoryMs + time.headingMs + time.poseMs + time.codeMs + time.refineMs;
+  const double ms = time.detectorMs + time.peaksMs + time.classifierMs + time.categoryMs + time.headingMs + time.poseMs + time.codeMs + time.refineMs;
   return ms > 0 ? frames / (ms / 1000.0) : 0.0;
 }
 
@@ -58,6 +58,7 @@ nlohmann::json PipelineEvaluation::toJson() const {
           {"ms_per_frame",
            {{"detector", msPerFrame(time.detectorMs)},
             {"peaks", msPerFrame(time.peaksMs)},
+            {"point_classifier", msPerFrame(time.classifierMs)},
             {"category_check", msPerFrame(time.categoryMs)},
             {"heading_check", msPerFrame(time.headingMs)},
             {"pose", msPerFrame(time.poseMs)},
@@ -122,6 +123,7 @@ PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, 
     PipelineResult r = estimateObjects(pose, field, frame, dets, po);
     ev.time.detectorMs += dt.detectorMs;
     ev.time.peaksMs += dt.peaksMs;
+    ev.time.classifierMs += r.timing.classifierMs;
     ev.time.categoryMs += r.timing.categoryMs;
     ev.time.headingMs += r.timing.headingMs;
     ev.time.poseMs += r.timing.poseMs;

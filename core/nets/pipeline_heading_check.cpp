@@ -12,7 +12,7 @@
 namespace dtf::nets {
 
 bool headingCheckEnabled(const std::string& mode, int refineIterations, const std::string& option) {
-  return categoryCheckEnabled(mode, refineIterations, option);
+  return categoryCheckEnabled(mode, refineIterations, /*pointClassifier=*/false, option);
 }
 
 int checkHeadings(FieldModel& field, const std::vector<PoseQuery>& queries, std::vector<ObjectPose>& poses,

@@ -11,25 +11,10 @@ torch::nn::Sequential branch(int64_t in, int64_t out) {
 
 PointNetEncoderImpl::PointNetEncoderImpl(const PointNetEncoderOptions& o) {
   const int64_t w = o.width;
-  SetAbstractionOptions a1;
-  a1.centroids = o.sa1Centroids;
-  a1.radius = o.sa1Radius;
-  a1.neighbours = o.neighbours;
-  a1.inChannels = 0;
-  a1.widths = {w, w, 2 * w};
-  SetAbstractionOptions a2;
-  a2.centroids = o.sa2Centroids;
-  a2.radius = o.sa2Radius;
-  a2.neighbours = o.neighbours;
-  a2.inChannels = 2 * w;
-  a2.widths = {2 * w, 2 * w, 4 * w};
-  SetAbstractionOptions g;
-  g.centroids = 0;
-  g.inChannels = 4 * w;
-  g.widths = {4 * w, 8 * w};
-  sa1_ = register_module("sa1", SetAbstraction(a1));
-  sa2_ = register_module("sa2", SetAbstraction(a2));
-  global_ = register_module("sa_global", SetAbstraction(g));  // "global" is a TorchScript keyword: unloadable
+  const PointNetLevels l = pointNetLevels(o.sa1Centroids, o.sa1Radius, o.sa2Centroids, o.sa2Radius, o.neighbours, w);
+  sa1_ = register_module("sa1", SetAbstraction(l.sa1));
+  sa2_ = register_module("sa2", SetAbstraction(l.sa2));
+  global_ = register_module("sa_global", SetAbstraction(l.global));  // "global" is a TorchScript keyword: unloadable
   rotationBranch_ = register_module("rotation_branch", branch(8 * w, o.featureDim));
   sizeTranslationBranch_ = register_module("size_translation_branch", branch(8 * w, o.featureDim));
 }

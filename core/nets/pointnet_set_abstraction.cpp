@@ -40,4 +40,23 @@ SetAbstractionOutput SetAbstractionImpl::forward(const torch::Tensor& xyz, const
   return {centres, pooled.permute({0, 2, 1}).contiguous()};
 }
 
+PointNetLevels pointNetLevels(int64_t sa1Centroids, double sa1Radius, int64_t sa2Centroids, double sa2Radius,
+                              int64_t neighbours, int64_t w) {
+  PointNetLevels l;
+  l.sa1.centroids = sa1Centroids;
+  l.sa1.radius = sa1Radius;
+  l.sa1.neighbours = neighbours;
+  l.sa1.inChannels = 0;
+  l.sa1.widths = {w, w, 2 * w};
+  l.sa2.centroids = sa2Centroids;
+  l.sa2.radius = sa2Radius;
+  l.sa2.neighbours = neighbours;
+  l.sa2.inChannels = 2 * w;
+  l.sa2.widths = {2 * w, 2 * w, 4 * w};
+  l.global.centroids = 0;
+  l.global.inChannels = 4 * w;
+  l.global.widths = {4 * w, 8 * w};
+  return l;
+}
+
 }  // namespace dtf::nets

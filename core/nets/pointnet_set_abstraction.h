@@ -35,4 +35,13 @@ class SetAbstractionImpl : public torch::nn::Module {
 };
 TORCH_MODULE(SetAbstraction);
 
+// The three levels of the project's PointNet++ encoders (the pose network's and the point
+// classifier's): SA1 on the coordinates with widths w,w,2w; SA2 with 2w,2w,4w; the global level
+// with 4w,8w.
+struct PointNetLevels {
+  SetAbstractionOptions sa1, sa2, global;
+};
+PointNetLevels pointNetLevels(int64_t sa1Centroids, double sa1Radius, int64_t sa2Centroids, double sa2Radius,
+                              int64_t neighbours, int64_t width);
+
 }  // namespace dtf::nets

@@ -1,33 +1,14 @@
 #include "core/nets/pose_config.h"
 
 #include <fstream>
-#include <set>
 
 #include "core/common/error.h"
 #include "core/common/json_file.h"
+#include "core/nets/config_fields.h"
 
 namespace dtf::nets {
 
-namespace {
 using nlohmann::json;
-
-// Reads j[key] into out when present; throws InputError on a type mismatch.
-template <typename T>
-void read(const json& j, const char* key, T& out, const std::string& where) {
-  if (!j.contains(key)) return;
-  try {
-    out = j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw InputError(where, std::string("field '") + key + "' has the wrong type: " + j.at(key).dump());
-  }
-}
-
-void checkKeys(const json& j, const std::set<std::string>& allowed, const std::string& where) {
-  if (!j.is_object()) throw InputError(where, "expected a JSON object, got " + j.dump());
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key())) throw InputError(where, "unknown field '" + it.key() + "'");
-}
-}  // namespace
 
 json PoseConfig::toJson() const {
   return json{
@@ -77,20 +58,20 @@ PoseConfig poseConfigFromJson(const json& j, const std::string& where) {
   checkKeys(j, {"points", "encoder", "head_width", "strategies", "loss_weights", "training", "refine_iterations",
                 "comment"},
             where);
-  read(j, "points", c.points, where);
-  read(j, "head_width", c.headWidth, where);
-  read(j, "refine_iterations", c.refineIterations, where);
+  readField(j, "points", c.points, where);
+  readField(j, "head_width", c.headWidth, where);
+  readField(j, "refine_iterations", c.refineIterations, where);
   if (j.contains("encoder")) {
     const json& e = j["encoder"];
     const std::string w = where + " encoder";
     checkKeys(e, {"sa1_centroids", "sa2_centroids", "neighbours", "sa1_radius", "sa2_radius", "width", "feature_dim"}, w);
-    read(e, "sa1_centroids", c.encoder.sa1Centroids, w);
-    read(e, "sa2_centroids", c.encoder.sa2Centroids, w);
-    read(e, "neighbours", c.encoder.neighbours, w);
-    read(e, "sa1_radius", c.encoder.sa1Radius, w);
-    read(e, "sa2_radius", c.encoder.sa2Radius, w);
-    read(e, "width", c.encoder.width, w);
-    read(e, "feature_dim", c.encoder.featureDim, w);
+    readField(e, "sa1_centroids", c.encoder.sa1Centroids, w);
+    readField(e, "sa2_centroids", c.encoder.sa2Centroids, w);
+    readField(e, "neighbours", c.encoder.neighbours, w);
+    readField(e, "sa1_radius", c.encoder.sa1Radius, w);
+    readField(e, "sa2_radius", c.encoder.sa2Radius, w);
+    readField(e, "width", c.encoder.width, w);
+    readField(e, "feature_dim", c.encoder.featureDim, w);
   }
   if (j.contains("strategies")) {
     const json& s = j["strategies"];
@@ -99,24 +80,24 @@ PoseConfig poseConfigFromJson(const json& j, const std::string& where) {
               {"pose_chamfer", "shape_invariant", "viewpoint_sampling", "residual", "use_codes", "use_template_code",
                "use_deformation_code", "direct_loss"},
               w);
-    read(s, "pose_chamfer", c.strategies.poseChamfer, w);
-    read(s, "shape_invariant", c.strategies.shapeInvariant, w);
-    read(s, "viewpoint_sampling", c.strategies.viewpointSampling, w);
-    read(s, "residual", c.strategies.residual, w);
-    read(s, "use_codes", c.strategies.useCodes, w);
-    read(s, "use_template_code", c.strategies.useTemplateCode, w);
-    read(s, "use_deformation_code", c.strategies.useDeformationCode, w);
-    read(s, "direct_loss", c.strategies.directLoss, w);
+    readField(s, "pose_chamfer", c.strategies.poseChamfer, w);
+    readField(s, "shape_invariant", c.strategies.shapeInvariant, w);
+    readField(s, "viewpoint_sampling", c.strategies.viewpointSampling, w);
+    readField(s, "residual", c.strategies.residual, w);
+    readField(s, "use_codes", c.strategies.useCodes, w);
+    readField(s, "use_template_code", c.strategies.useTemplateCode, w);
+    readField(s, "use_deformation_code", c.strategies.useDeformationCode, w);
+    readField(s, "direct_loss", c.strategies.directLoss, w);
   }
   if (j.contains("loss_weights")) {
     const json& s = j["loss_weights"];
     const std::string w = where + " loss_weights";
     checkKeys(s, {"pose", "t_r", "rotation", "translation", "size"}, w);
-    read(s, "pose", c.weights.pose, w);
-    read(s, "t_r", c.weights.tr, w);
-    read(s, "rotation", c.weights.rotation, w);
-    read(s, "translation", c.weights.translation, w);
-    read(s, "size", c.weights.size, w);
+    readField(s, "pose", c.weights.pose, w);
+    readField(s, "t_r", c.weights.tr, w);
+    readField(s, "rotation", c.weights.rotation, w);
+    readField(s, "translation", c.weights.translation, w);
+    readField(s, "size", c.weights.size, w);
   }
   if (j.contains("training")) {
     const json& s = j["training"];
@@ -124,18 +105,18 @@ PoseConfig poseConfigFromJson(const json& j, const std::string& where) {
     checkKeys(s, {"steps", "batch", "lr", "lr_final", "model_points", "shape_invariant_points", "views_per_instance",
                   "view_fraction", "min_points", "log_every", "checkpoint_every", "seed"},
               w);
-    read(s, "steps", c.training.steps, w);
-    read(s, "batch", c.training.batch, w);
-    read(s, "lr", c.training.learningRate, w);
-    read(s, "lr_final", c.training.learningRateFinal, w);
-    read(s, "model_points", c.training.modelPoints, w);
-    read(s, "shape_invariant_points", c.training.shapeInvariantPoints, w);
-    read(s, "views_per_instance", c.training.viewsPerInstance, w);
-    read(s, "view_fraction", c.training.viewFraction, w);
-    read(s, "min_points", c.training.minPoints, w);
-    read(s, "log_every", c.training.logEvery, w);
-    read(s, "checkpoint_every", c.training.checkpointEvery, w);
-    read(s, "seed", c.training.seed, w);
+    readField(s, "steps", c.training.steps, w);
+    readField(s, "batch", c.training.batch, w);
+    readField(s, "lr", c.training.learningRate, w);
+    readField(s, "lr_final", c.training.learningRateFinal, w);
+    readField(s, "model_points", c.training.modelPoints, w);
+    readField(s, "shape_invariant_points", c.training.shapeInvariantPoints, w);
+    readField(s, "views_per_instance", c.training.viewsPerInstance, w);
+    readField(s, "view_fraction", c.training.viewFraction, w);
+    readField(s, "min_points", c.training.minPoints, w);
+    readField(s, "log_every", c.training.logEvery, w);
+    readField(s, "checkpoint_every", c.training.checkpointEvery, w);
+    readField(s, "seed", c.training.seed, w);
   }
   if (c.points < 16) throw InputError(where, "points must be at least 16");
   if (c.encoder.sa1Centroids > c.points || c.encoder.sa2Centroids > c.encoder.sa1Centroids || c.encoder.sa2Centroids < 1)

@@ -9,6 +9,7 @@
 #include "core/common/error.h"
 #include "core/nets/field_model_io.h"
 #include "core/nets/pose_model_io.h"
+#include "core/nets/training_checkpoint.h"
 #include "core/nets/training_loss_plot.h"
 #include "core/nets/training_progress_bar.h"
 
@@ -68,20 +69,6 @@ void writeCurve(const std::filesystem::path& file, const std::vector<LogRow>& ro
   writeLossCurvePng(file, series, "pose regression training loss");
 }
 
-double cosineLr(const PoseTrainingOptions& t, int64_t step) {
-  if (t.steps <= 1) return t.learningRate;
-  const double a = static_cast<double>(step) / static_cast<double>(t.steps - 1);
-  return t.learningRateFinal + 0.5 * (t.learningRate - t.learningRateFinal) * (1 + std::cos(M_PI * a));
-}
-
-void saveCheckpoint(PoseNetwork& net, torch::optim::Adam& optimizer, const std::filesystem::path& dir, int64_t step,
-                    double seconds) {
-  std::filesystem::create_directories(dir);
-  saveModuleState(*net, dir / "model.pt");
-  writeFileAtomically(dir / "optimizer.pt", [&](const std::filesystem::path& tmp) { torch::save(optimizer, tmp.string()); });
-  // Written last: a checkpoint is valid only once its state.json names its step.
-  writeBytesAtomically(dir / "state.json", nlohmann::json{{"step", step}, {"seconds", seconds}}.dump() + "\n");
-}
 }  // namespace
 
 PoseLossTerms computePoseLosses(PoseNetwork& net, const PoseBatch& b, const PoseConfig& config,
@@ -128,16 +115,13 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   int64_t start = 0;
   double secondsBefore = 0;
   std::vector<LogRow> rows;
-  if (resume && std::filesystem::exists(ckpt / "state.json")) {
-    std::ifstream st(ckpt / "state.json");
-    nlohmann::json j;
-    st >> j;
-    start = j.at("step").get<int64_t>();
-    secondsBefore = j.value("seconds", 0.0);
-    loadModuleState(*net, ckpt / "model.pt", device);
-    torch::load(optimizer, (ckpt / "optimizer.pt").string());
-    rows = readLog(outDir / "log.csv", start);
-    progress << "resuming pose training at step " << start << " of " << opt.steps << "\n";
+  if (resume) {
+    if (auto state = loadTrainingCheckpoint(*net, optimizer, ckpt, device)) {
+      start = state->step;
+      secondsBefore = state->seconds;
+      rows = readLog(outDir / "log.csv", start);
+      progress << "resuming pose training at step " << start << " of " << opt.steps << "\n";
+    }
   }
 
   // Viewpoint-sampled clouds make up viewFraction of each batch when the strategy is on.
@@ -158,7 +142,7 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
     // resumed from a checkpoint (weights and Adam state) continues exactly as the uninterrupted one.
     std::mt19937 rng(static_cast<uint32_t>(opt.seed * 7919 + step));
     torch::manual_seed(static_cast<uint64_t>(opt.seed) * 104729 + static_cast<uint64_t>(step));
-    const double lr = cosineLr(opt, step);
+    const double lr = cosineLearningRate(opt.learningRate, opt.learningRateFinal, opt.steps, step);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     std::vector<const PoseTrainingSample*> batch;
     for (int64_t i = 0; i < opt.batch; ++i)
@@ -191,9 +175,9 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
       suffix << "loss " << r.total << " pose " << r.pose << " rot " << r.rotation;
       bar.update(static_cast<int>(step + 1), suffix.str());
     }
-    if ((step + 1) % opt.checkpointEvery == 0 && !last) saveCheckpoint(net, optimizer, ckpt, step + 1, elapsed());
+    if ((step + 1) % opt.checkpointEvery == 0 && !last) saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
     if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) {
-      saveCheckpoint(net, optimizer, ckpt, step + 1, elapsed());
+      saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
       progress << "\nstopped after step " << step + 1 << " of " << opt.steps << " (resume with --resume)\n";
       PoseTrainingResult stopped;
       stopped.steps = step + 1;
@@ -218,7 +202,7 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   training["threads"] = torch::get_num_threads();
   net->eval();
   savePoseModel(net, outDir, training);
-  saveCheckpoint(net, optimizer, ckpt, opt.steps, result.seconds);
+  saveTrainingCheckpoint(*net, optimizer, ckpt, {opt.steps, result.seconds});
   if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);
   return result;
 }

@@ -1,5 +1,6 @@
 #include "core/nets/training_loss_plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -39,6 +40,11 @@ void writeLossCurvePng(const std::filesystem::path& file, const std::vector<Loss
   std::string xm = std::to_string(static_cast<long>(xmax));
   cv::putText(img, xm, {width - right - 10 * static_cast<int>(xm.size()), height - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
   const cv::Scalar colors[] = {{200, 80, 20}, {30, 30, 200}, {40, 160, 40}, {150, 40, 150}};
+  // The legend's right edge sits 10 px inside the plot, however long its longest name is.
+  int widest = 0;
+  for (const auto& s : series)
+    widest = std::max(widest, cv::getTextSize(s.name, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, nullptr).width);
+  const int legendText = width - right - 10 - widest, legendLine = legendText - 38;
   for (size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     cv::Scalar c = colors[k % 4];
@@ -46,8 +52,9 @@ void writeLossCurvePng(const std::filesystem::path& file, const std::vector<Loss
     for (size_t i = 0; i < s.x.size(); ++i)
       if (s.y[i] > 0) pts.emplace_back(px(s.x[i]), py(std::log10(s.y[i])));
     if (pts.size() > 1) cv::polylines(img, pts, false, c, 2, cv::LINE_AA);
-    cv::line(img, {width - right - 170, top + 20 + 20 * static_cast<int>(k)}, {width - right - 140, top + 20 + 20 * static_cast<int>(k)}, c, 2);
-    cv::putText(img, s.name, {width - right - 132, top + 25 + 20 * static_cast<int>(k)}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
+    const int y = top + 20 + 20 * static_cast<int>(k);
+    cv::line(img, {legendLine, y}, {legendLine + 30, y}, c, 2);
+    cv::putText(img, s.name, {legendText, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
   }
   std::vector<uchar> png;
   if (!cv::imencode(".png", img, png)) throw InputError(file.string(), "cannot encode the loss curve PNG");

@@ -5,11 +5,14 @@
 
 namespace dtf::nets {
 
-TrainingProgressBar::TrainingProgressBar(std::string label, int total, std::ostream& out)
-    : label_(std::move(label)), total_(std::max(1, total)), out_(out), start_(std::chrono::steady_clock::now()) {}
+TrainingProgressBar::TrainingProgressBar(std::string label, int total, std::ostream& out, Clock clock)
+    : label_(std::move(label)), total_(std::max(1, total)), out_(out), clock_(std::move(clock)) {
+  if (!clock_) clock_ = [] { return std::chrono::steady_clock::now(); };
+}
 
 void TrainingProgressBar::update(int done, const std::string& suffix) {
-  auto now = std::chrono::steady_clock::now();
+  auto now = clock_();
+  if (firstDone_ < 0) firstDone_ = done, firstTime_ = now;
   if (drawn_ && now - lastDraw_ < std::chrono::milliseconds(100) && done < total_) return;
   lastDraw_ = now;
   drawn_ = true;
@@ -21,15 +24,24 @@ void TrainingProgressBar::finish(const std::string& suffix) {
   out_ << "\n" << std::flush;
 }
 
+std::string TrainingProgressBar::eta(int done) const {
+  if (done >= total_) return "0:00";
+  // Until two updates have been seen there is no rate to extrapolate from.
+  if (firstDone_ < 0 || done <= firstDone_) return "--:--";
+  double elapsed = std::chrono::duration<double>(clock_() - firstTime_).count();
+  double seconds = elapsed * (total_ - done) / (done - firstDone_);
+  int s = static_cast<int>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600) std::snprintf(text, sizeof text, "%d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+  else std::snprintf(text, sizeof text, "%d:%02d", s / 60, s % 60);
+  return text;
+}
+
 void TrainingProgressBar::draw(int done, const std::string& suffix) {
   const int width = 30;
   int filled = static_cast<int>(static_cast<double>(done) / total_ * width);
-  double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  double eta = done > 0 ? elapsed * (total_ - done) / done : 0;
-  char time[32];
-  std::snprintf(time, sizeof time, "%d:%02d", static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
   out_ << "\r" << label_ << " [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/"
-       << total_ << " " << suffix << " ETA " << time << "   " << std::flush;
+       << total_ << " " << suffix << " ETA " << eta(done) << "   " << std::flush;
 }
 
 }  // namespace dtf::nets

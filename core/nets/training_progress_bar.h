@@ -3,6 +3,7 @@
 // second so it costs nothing next to the work it reports on.
 #pragma once
 #include <chrono>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -10,7 +11,9 @@ namespace dtf::nets {
 
 class TrainingProgressBar {
  public:
-  TrainingProgressBar(std::string label, int total, std::ostream& out);
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+  // The clock is injectable so the ETA can be tested without waiting; it defaults to steady_clock.
+  TrainingProgressBar(std::string label, int total, std::ostream& out, Clock clock = nullptr);
   // done of total, with a free-form suffix (loss, throughput).
   void update(int done, const std::string& suffix = "");
   // Draws the final state and ends the line.
@@ -18,10 +21,17 @@ class TrainingProgressBar {
 
  private:
   void draw(int done, const std::string& suffix);
+  std::string eta(int done) const;
   std::string label_;
   int total_;
   std::ostream& out_;
-  std::chrono::steady_clock::time_point start_, lastDraw_;
+  Clock clock_;
+  std::chrono::steady_clock::time_point lastDraw_;
+  // The rate is measured from the first update, not from construction: a resumed run starts at
+  // its checkpoint's step, and counting those steps as done in this run's time made the ETA of a
+  // run resumed at step 200 of 4500 read 7 minutes instead of 55.
+  std::chrono::steady_clock::time_point firstTime_;
+  int firstDone_ = -1;
   bool drawn_ = false;
 };
 

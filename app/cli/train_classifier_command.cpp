@@ -1,0 +1,83 @@
+// `dtf train classifier --data DIR --config FILE --out DIR [--split train] [--validation DIR
+// [--validation-split test]] [--steps N] [--device cpu] [--threads N] [--resume]`: trains the
+// point classifier (core/nets/point_classifier_network.h) on the objects of DIR/scenes/<split>,
+// back-projected through their ground-truth masks, and scores it on the validation scenes.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/command.h"
+#include "core/common/category.h"
+#include "core/nets/point_classifier_trainer.h"
+#include "core/nets/pose_training_data.h"
+#include "core/nets/torch_runtime.h"
+
+namespace dtf::cli {
+namespace {
+
+struct TrainClassifierArgs {
+  std::string data, config, out, split = "train", validation, validationSplit = "test", device = "cpu";
+  int threads = 0;
+  int steps = 0;
+  bool resume = false;
+};
+
+void printScore(const nets::ClassifierScore& s) {
+  std::cout << "validation: " << s.total() << " clouds, accuracy " << std::fixed << std::setprecision(3) << s.accuracy()
+            << "\ntrue \\ called";
+  for (Category c : kCategories) std::cout << std::setw(8) << categoryName(c);
+  std::cout << "\n";
+  for (int t = 0; t < kNumCategories; ++t) {
+    std::cout << std::left << std::setw(13) << categoryName(kCategories[t]) << std::right;
+    for (int p = 0; p < kNumCategories; ++p) std::cout << std::setw(8) << s.confusion[t][p];
+    std::cout << "\n";
+  }
+}
+
+void runTrainClassifier(const TrainClassifierArgs& a) {
+  nets::configureTorchThreads(a.threads);
+  torch::Device device = nets::parseDevice(a.device);
+  nets::PointClassifierConfig config = nets::readPointClassifierConfig(a.config);
+  if (a.steps > 0) config.training.steps = a.steps;
+  const int minPoints = static_cast<int>(config.training.minPoints);
+  nets::SceneSampleStats stats;
+  auto train = nets::loadSceneSamples(a.data, a.split, minPoints, 2048, &stats);
+  std::cout << "training clouds: " << train.size() << " objects of " << stats.frames << " frames (" << stats.skippedFewPoints
+            << " with fewer than " << minPoints << " points skipped); " << torch::get_num_threads() << " thread(s), device "
+            << a.device << "\n";
+  std::vector<nets::PoseTrainingSample> validation;
+  if (!a.validation.empty()) {
+    validation = nets::loadSceneSamples(a.validation, a.validationSplit, minPoints, 2048);
+    std::cout << "validation clouds: " << validation.size() << " objects of " << a.validation << "\n";
+  }
+  nlohmann::json provenance{{"data", a.data},           {"split", a.split},   {"validation", a.validation},
+                            {"validation_split", a.validationSplit}, {"device", a.device}, {"config_file", a.config}};
+  nets::PointClassifierTrainingResult r =
+      nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cout, provenance);
+  std::cout << "trained " << r.steps << " steps in " << std::setprecision(1) << std::fixed << r.seconds << " s (loss "
+            << std::setprecision(4) << r.firstLoss << " -> " << r.lastLoss << "); model in " << a.out << "\n";
+  if (!validation.empty()) printScore(r.validation);
+}
+
+void registerTrainClassifier(CLI::App& app) {
+  CLI::App* train = subcommandGroup(app, "train", "train a network");
+  auto args = std::make_shared<TrainClassifierArgs>();
+  CLI::App* cmd = train->add_subcommand("classifier", "train the point classifier (a second opinion on each detection's category)");
+  cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>)")->required();
+  cmd->add_option("--config", args->config, "classifier config JSON (assets/classifier/classifier.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "model folder (checkpoint, manifest, weights, log, curve)")->required();
+  cmd->add_option("--split", args->split, "split to train on")->capture_default_str();
+  cmd->add_option("--validation", args->validation, "data set folder to score the trained classifier on");
+  cmd->add_option("--validation-split", args->validationSplit, "its split")->capture_default_str();
+  cmd->add_option("--steps", args->steps, "training steps instead of the config's (0 = the config's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--device", args->device, "cpu or cuda[:N]")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
+  cmd->callback([args] { runTrainClassifier(*args); });
+}
+
+}  // namespace
+DTF_REGISTER_COMMAND(registerTrainClassifier)
+}  // namespace dtf::cli

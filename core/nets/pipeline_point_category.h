@@ -1,0 +1,35 @@
+// The pipeline's point classifier check: before the pose stage, each detection's points (its
+// mask's depth, trimmed with the widest category's radius so no category is cut short) go
+// through the point classifier (point_classifier_network.h); where it gives another category a
+// probability of at least minProbability, the object is renamed and posed as that category.
+// Unlike the category check (pipeline_category_check.h), which poses and fits every plausible
+// category's shapes, it costs one small batched network pass per frame.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/common/category.h"
+#include "core/nets/point_classifier_network.h"
+
+namespace dtf::nets {
+
+struct PointCategoryOptions {
+  // Off when null.
+  std::shared_ptr<PointClassifier> classifier;
+  // The classifier overrides the detector only when this sure: the detector is right on most
+  // objects, and a wrong switch costs as much as a wrong name.
+  float minProbability = 0.9f;
+};
+
+// The category to use: `detected` unless the classifier's most probable category is another with
+// at least options.minProbability.
+Category chooseCategoryByPoints(Category detected, const CategoryProbabilities& probabilities,
+                                const PointCategoryOptions& options);
+
+// The classifier folder for a command-line mode: "off" gives null, "on" loads `dir` (InputError
+// naming the missing file when it is not a classifier folder). Other modes throw InputError naming `option`.
+std::shared_ptr<PointClassifier> pointClassifierFor(const std::string& mode, const std::string& dir,
+                                                    const std::string& option = "--point-classifier");
+
+}  // namespace dtf::nets

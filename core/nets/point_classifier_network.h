@@ -1,0 +1,44 @@
+// A second opinion on an object's category from its points alone. The detector names objects
+// from a receptive field smaller than most of them and confuses look-alikes (in session 13, 16 of
+// 74 test cans were called bottles and 14 mugs); the masked depth holds what the image patch does
+// not: the object's whole metric shape (a bottle's neck, a mug's open top and handle, a can's
+// height). A small PointNet++ (two set-abstraction levels and a global one) reads the points,
+// centred on their median and divided by one scale for all categories, and gives a probability
+// for each of the six categories. It runs before the pose stage, so a renamed object is posed as
+// what it is (core/nets/pipeline_point_category.h).
+#pragma once
+#include <torch/torch.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "core/nets/point_classifier_config.h"
+#include "core/nets/pointnet_set_abstraction.h"
+
+namespace dtf::nets {
+
+using CategoryProbabilities = std::array<float, 6>;  // kCategories order
+
+class PointClassifierImpl : public torch::nn::Module {
+ public:
+  explicit PointClassifierImpl(const PointClassifierConfig& config);
+  // points B x N x 3 (camera frame, metres). Returns B x 6 logits (kCategories order).
+  torch::Tensor forward(const torch::Tensor& points);
+  const PointClassifierConfig& config() const { return config_; }
+
+ private:
+  PointClassifierConfig config_;
+  SetAbstraction sa1_{nullptr}, sa2_{nullptr}, global_{nullptr};
+  torch::nn::Sequential head_{nullptr};
+};
+TORCH_MODULE(PointClassifier);
+
+// Softmax probabilities of each cloud (one batched pass; each resampled to config().points with a
+// generator seeded by `seed`, so a frame classifies the same every run). An empty cloud throws
+// std::invalid_argument.
+std::vector<CategoryProbabilities> classifyPoints(PointClassifier& net,
+                                                  const std::vector<std::vector<Eigen::Vector3f>>& clouds,
+                                                  uint32_t seed = 17);
+
+}  // namespace dtf::nets

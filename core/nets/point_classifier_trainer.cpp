@@ -1,0 +1,222 @@
+#include "core/nets/point_classifier_trainer.h"
+
+#include <chrono>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/common/atomic_file.h"
+#include "core/common/category.h"
+#include "core/common/error.h"
+#include "core/nets/point_classifier_augmentation.h"
+#include "core/nets/point_classifier_io.h"
+#include "core/nets/pose_batch.h"
+#include "core/nets/training_checkpoint.h"
+#include "core/nets/training_loss_plot.h"
+#include "core/nets/training_progress_bar.h"
+
+namespace dtf::nets {
+
+namespace {
+const char* kCsvHeader = "step,loss,accuracy,lr,seconds";
+
+struct LogRow {
+  int64_t step = 0;
+  double loss = 0, accuracy = 0, lr = 0, seconds = 0;
+};
+
+std::vector<LogRow> readLog(const std::filesystem::path& file, int64_t upToStep) {
+  std::vector<LogRow> rows;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    LogRow r;
+    char c;
+    std::istringstream s(line);
+    if (s >> r.step >> c >> r.loss >> c >> r.accuracy >> c >> r.lr >> c >> r.seconds && r.step <= upToStep)
+      rows.push_back(r);
+  }
+  return rows;
+}
+
+void writeLog(const std::filesystem::path& file, const std::vector<LogRow>& rows) {
+  std::ostringstream s;
+  s.precision(6);
+  s << kCsvHeader << "\n";
+  for (const LogRow& r : rows) s << r.step << ',' << r.loss << ',' << r.accuracy << ',' << r.lr << ',' << r.seconds << "\n";
+  writeBytesAtomically(file, s.str());
+}
+
+// One spoiled cloud of `s`, with a random other sample as the neighbour that bleeds in.
+std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vector<PoseTrainingSample>& all,
+                                     const PointClassifierAugmentation& aug, std::mt19937& rng) {
+  std::uniform_int_distribution<size_t> pick(0, all.size() - 1);
+  return spoilLikeADetectorMask(s.points, all[pick(rng)].points, aug, rng);
+}
+}  // namespace
+
+int ClassifierScore::total() const {
+  int n = 0;
+  for (const auto& row : confusion)
+    for (int v : row) n += v;
+  return n;
+}
+
+double ClassifierScore::accuracy() const {
+  int right = 0;
+  for (int c = 0; c < kNumCategories; ++c) right += confusion[static_cast<size_t>(c)][static_cast<size_t>(c)];
+  return total() > 0 ? static_cast<double>(right) / total() : 0.0;
+}
+
+nlohmann::json ClassifierScore::toJson() const {
+  nlohmann::json rows;
+  for (int t = 0; t < kNumCategories; ++t) {
+    nlohmann::json row;
+    for (int p = 0; p < kNumCategories; ++p) row[categoryName(kCategories[p])] = confusion[t][p];
+    rows[categoryName(kCategories[t])] = row;
+  }
+  return {{"clouds", total()}, {"accuracy", accuracy()}, {"confusion_true_by_predicted", rows}};
+}
+
+ClassifierScore scoreClassifier(PointClassifier& net, const std::vector<PoseTrainingSample>& samples, uint32_t seed) {
+  ClassifierScore score;
+  std::mt19937 rng(seed);
+  const size_t chunk = 64;
+  for (size_t begin = 0; begin < samples.size(); begin += chunk) {
+    std::vector<std::vector<Eigen::Vector3f>> clouds;
+    const size_t end = std::min(samples.size(), begin + chunk);
+    for (size_t i = begin; i < end; ++i) {
+      auto c = spoiled(samples[i], samples, net->config().augmentation, rng);
+      clouds.push_back(c.empty() ? samples[i].points : c);
+    }
+    auto probabilities = classifyPoints(net, clouds, seed + static_cast<uint32_t>(begin));
+    for (size_t i = begin; i < end; ++i) {
+      const auto& p = probabilities[i - begin];
+      const int predicted = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+      score.confusion[static_cast<size_t>(categoryIndex(samples[i].category))][static_cast<size_t>(predicted)] += 1;
+    }
+  }
+  return score;
+}
+
+PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
+                                                   const std::vector<PoseTrainingSample>& train,
+                                                   const std::vector<PoseTrainingSample>& validation,
+                                                   const std::filesystem::path& outDir, torch::Device device,
+                                                   bool resume, std::ostream& progress, const nlohmann::json& provenance) {
+  const PointClassifierTraining& opt = config.training;
+  std::array<std::vector<size_t>, 6> byCategory;
+  for (size_t i = 0; i < train.size(); ++i)
+    if (categoryIndex(train[i].category) >= 0 && !train[i].points.empty())
+      byCategory[static_cast<size_t>(categoryIndex(train[i].category))].push_back(i);
+  for (int c = 0; c < kNumCategories; ++c)
+    if (byCategory[static_cast<size_t>(c)].empty())
+      throw InputError(outDir.string(), "no training cloud of category " + categoryName(kCategories[c]) +
+                                            ": a balanced batch needs all six");
+  std::filesystem::create_directories(outDir);
+  torch::manual_seed(opt.seed);
+  PointClassifier net(config);
+  net->to(device);
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(opt.learningRate));
+
+  const std::filesystem::path ckpt = outDir / "checkpoint";
+  int64_t start = 0;
+  double secondsBefore = 0;
+  std::vector<LogRow> rows;
+  if (resume) {
+    if (auto state = loadTrainingCheckpoint(*net, optimizer, ckpt, device)) {
+      start = state->step;
+      secondsBefore = state->seconds;
+      rows = readLog(outDir / "log.csv", start);
+      progress << "resuming classifier training at step " << start << " of " << opt.steps << "\n";
+    }
+  }
+
+  TrainingProgressBar bar("classifier", static_cast<int>(opt.steps), progress);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return secondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  double windowLoss = 0, windowRight = 0, windowSeen = 0;
+  int windowSteps = 0;
+  net->train();
+  for (int64_t step = start; step < opt.steps; ++step) {
+    // Every draw of a step comes from generators seeded by its number, so a resumed run
+    // continues exactly as the uninterrupted one would have.
+    std::mt19937 rng(static_cast<uint32_t>(opt.seed * 7919 + static_cast<uint64_t>(step)));
+    torch::manual_seed(opt.seed * 104729 + static_cast<uint64_t>(step));
+    const double lr = cosineLearningRate(opt.learningRate, opt.learningRateFinal, opt.steps, step);
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    std::uniform_int_distribution<int> pickCategory(0, kNumCategories - 1);
+    std::vector<torch::Tensor> clouds;
+    std::vector<int64_t> labels;
+    for (int64_t b = 0; b < opt.batch; ++b) {
+      const int c = pickCategory(rng);
+      const auto& pool = byCategory[static_cast<size_t>(c)];
+      const PoseTrainingSample& s = train[pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)]];
+      auto cloud = spoiled(s, train, config.augmentation, rng);
+      clouds.push_back(resamplePoints(cloud.empty() ? s.points : cloud, config.points, rng));
+      labels.push_back(c);
+    }
+    torch::Tensor target = torch::tensor(labels, torch::kLong).to(device);
+    torch::Tensor logits = net->forward(torch::cat(clouds).to(device));
+    torch::Tensor loss = torch::nn::functional::cross_entropy(logits, target);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+
+    windowLoss += loss.item<double>();
+    windowRight += logits.argmax(1).eq(target).sum().item<double>();
+    windowSeen += static_cast<double>(opt.batch);
+    ++windowSteps;
+    const bool last = step + 1 == opt.steps;
+    if ((step + 1) % opt.logEvery == 0 || last) {
+      LogRow r{step + 1, windowLoss / windowSteps, windowRight / windowSeen, lr, elapsed()};
+      rows.push_back(r);
+      windowLoss = windowRight = windowSeen = 0;
+      windowSteps = 0;
+      writeLog(outDir / "log.csv", rows);
+      std::ostringstream suffix;
+      suffix.precision(3);
+      suffix << "loss " << r.loss << " accuracy " << r.accuracy;
+      bar.update(static_cast<int>(step + 1), suffix.str());
+    }
+    if ((step + 1) % opt.checkpointEvery == 0 && !last) saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
+    if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) {
+      saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
+      progress << "\nstopped after step " << step + 1 << " of " << opt.steps << " (resume with --resume)\n";
+      PointClassifierTrainingResult stopped;
+      stopped.steps = step + 1;
+      stopped.seconds = elapsed();
+      if (!rows.empty()) stopped.firstLoss = rows.front().loss, stopped.lastLoss = rows.back().loss;
+      return stopped;
+    }
+  }
+  bar.finish();
+  net->eval();
+  PointClassifierTrainingResult result;
+  result.steps = opt.steps;
+  result.seconds = elapsed();
+  if (!rows.empty()) result.firstLoss = rows.front().loss, result.lastLoss = rows.back().loss;
+  if (!validation.empty()) result.validation = scoreClassifier(net, validation, 99);
+  nlohmann::json training = provenance.is_object() ? provenance : nlohmann::json::object();
+  training["steps"] = opt.steps;
+  training["seconds"] = result.seconds;
+  training["train_clouds"] = train.size();
+  training["threads"] = torch::get_num_threads();
+  if (!validation.empty()) training["validation"] = result.validation.toJson();
+  savePointClassifier(net, outDir, training);
+  saveTrainingCheckpoint(*net, optimizer, ckpt, {opt.steps, result.seconds});
+  if (!rows.empty()) {
+    std::vector<LossSeries> series(2);
+    series[0].name = "cross-entropy";
+    series[1].name = "batch error (1 - accuracy)";
+    for (const LogRow& r : rows) {
+      series[0].x.push_back(static_cast<double>(r.step)), series[0].y.push_back(r.loss);
+      series[1].x.push_back(static_cast<double>(r.step)), series[1].y.push_back(1 - r.accuracy);
+    }
+    writeLossCurvePng(outDir / "loss_curve.png", series, "point classifier training");
+  }
+  return result;
+}
+
+}  // namespace dtf::nets

@@ -1,0 +1,45 @@
+// Training of the point classifier: Adam on category-balanced batches of ground-truth object
+// clouds, each spoiled like a detector mask (point_classifier_augmentation.h), cross-entropy loss.
+// Writes into outDir: log.csv (one row per logEvery steps), loss_curve.png, the model
+// (point_classifier_io.h) at the end, and checkpoint/ every checkpointEvery steps, from which
+// `resume` continues (same steps, same log).
+#pragma once
+#include <array>
+#include <filesystem>
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/nets/point_classifier_network.h"
+#include "core/nets/pose_training_sample.h"
+
+namespace dtf::nets {
+
+// confusion[t][p]: clouds of true category t (kCategories order) called p.
+struct ClassifierScore {
+  std::array<std::array<int, 6>, 6> confusion{};
+  int total() const;
+  double accuracy() const;
+  nlohmann::json toJson() const;
+};
+
+// The classifier on every sample, each spoiled once with a generator seeded by `seed`.
+ClassifierScore scoreClassifier(PointClassifier& net, const std::vector<PoseTrainingSample>& samples, uint32_t seed);
+
+struct PointClassifierTrainingResult {
+  int64_t steps = 0;
+  double seconds = 0;  // summed over resumed runs
+  double firstLoss = 0, lastLoss = 0;
+  ClassifierScore validation;  // on the validation samples (empty when none)
+};
+
+// provenance goes into the manifest's "training" entry (data, command). Throws InputError when
+// a category has no training sample (a balanced batch needs all six).
+PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
+                                                   const std::vector<PoseTrainingSample>& train,
+                                                   const std::vector<PoseTrainingSample>& validation,
+                                                   const std::filesystem::path& outDir, torch::Device device,
+                                                   bool resume, std::ostream& progress,
+                                                   const nlohmann::json& provenance = nullptr);
+
+}  // namespace dtf::nets

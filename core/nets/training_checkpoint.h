@@ -1,0 +1,28 @@
+// The resumable state of the pose and point-classifier trainers: dir/model.pt (module state),
+// dir/optimizer.pt (Adam's moments) and dir/state.json ({"step", "seconds"}), written last so a
+// checkpoint counts only once its step is named. And the cosine learning-rate schedule both use.
+#pragma once
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <optional>
+
+namespace dtf::nets {
+
+struct CheckpointState {
+  int64_t step = 0;
+  double seconds = 0;  // training time up to that step, summed over resumed runs
+};
+
+void saveTrainingCheckpoint(torch::nn::Module& net, torch::optim::Adam& optimizer, const std::filesystem::path& dir,
+                            const CheckpointState& state);
+
+// Loads dir's checkpoint into net and optimizer; nullopt (and nothing loaded) when dir has none.
+// Throws InputError naming the file when one is there but unreadable or of other shapes.
+std::optional<CheckpointState> loadTrainingCheckpoint(torch::nn::Module& net, torch::optim::Adam& optimizer,
+                                                      const std::filesystem::path& dir, torch::Device device);
+
+// From lr at step 0 down to lrFinal at step steps - 1 along half a cosine.
+double cosineLearningRate(double lr, double lrFinal, int64_t steps, int64_t step);
+
+}  // namespace dtf::nets
