@@ -38,7 +38,7 @@ struct EvalArgs {
   int refine = 0;
   int refineSteps = nets::SdfAlignmentOptions{}.steps, refinePoints = nets::SdfAlignmentOptions{}.maxPoints;
   bool noChamfer = false;
-  std::string pointClassifier = "on", pointClassifierModel = "assets/classifier";
+  std::string pointClassifier = "on", classifierModel = "assets/classifier";
   float pointClassifierProbability = nets::PointCategoryOptions{}.minProbability;
   std::string categoryCheck = "auto";
   float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
@@ -103,7 +103,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   o.pipeline.refine.alignment.maxPoints = a.refinePoints;
   // Ground-truth masks come with the true categories: nothing for the classifier to correct.
   o.pipeline.pointCategory.classifier =
-      a.masks == "gt" ? nullptr : nets::pointClassifierFor(a.pointClassifier, a.pointClassifierModel);
+      a.masks == "gt" ? nullptr : nets::pointClassifierFor(a.pointClassifier, a.classifierModel);
   o.pipeline.pointCategory.minProbability = a.pointClassifierProbability;
   o.pipeline.categoryCheck.enabled =
       nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pipeline.pointCategory.classifier != nullptr);
@@ -139,7 +139,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["refine_steps"] = a.refineSteps;
   j["refine_points"] = a.refinePoints;
   j["point_classifier"] = {{"enabled", o.pipeline.pointCategory.classifier != nullptr},
-                           {"model", o.pipeline.pointCategory.classifier ? a.pointClassifierModel : ""},
+                           {"model", o.pipeline.pointCategory.classifier ? a.classifierModel : ""},
                            {"min_probability", a.pointClassifierProbability}};
   j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
                          {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
@@ -208,7 +208,7 @@ void registerEval(CLI::App& app) {
                   "(off with --masks gt, which carry the true categories)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  cmd->add_option("--point-classifier-model", args->pointClassifierModel, "stage pipeline: point classifier folder")
+  cmd->add_option("--classifier", args->classifierModel, "stage pipeline: point classifier folder")
       ->capture_default_str();
   cmd->add_option("--point-classifier-probability", args->pointClassifierProbability,
                   "stage pipeline: rename a detection when the classifier gives another category at least this")

@@ -7,6 +7,7 @@
 #include "core/nets/field_model_io.h"
 #include "core/nets/field_weights_export.h"
 #include "core/nets/pipeline_estimator.h"
+#include "core/nets/point_classifier_io.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
 
@@ -85,7 +86,8 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
       models_ = std::make_unique<Models>(Models{
           nets::DetectorModel::load(folders_.detector, torch::kCPU), nets::loadPoseModel(folders_.pose),
           nets::loadFieldModel(folders_.field),
-          folders_.classifier.empty() ? nullptr : nets::pointClassifierFor("on", folders_.classifier.string())});
+          folders_.classifier.empty() ? nullptr
+                                      : std::make_shared<nets::PointClassifier>(nets::loadPointClassifier(folders_.classifier))});
       std::lock_guard<std::mutex> lock(mutex_);
       progress_ = "running the pipeline";
     }
