@@ -40,11 +40,13 @@ struct EvalArgs {
   bool noChamfer = false;
   std::string pointClassifier = "on", classifierModel = "assets/classifier";
   float pointClassifierProbability = nets::PointCategoryOptions{}.minProbability;
+  std::string pointClassifierScores = "on";
   std::string categoryCheck = "auto";
   float categorySwitchRatio = nets::CategoryCheckOptions{}.switchRatio;
   float categoryMinScore = nets::CategoryCheckOptions{}.minHeatmapScore;
   std::string headingCheck = "auto";
   field::HeadingSearchOptions heading;
+  std::string objectsDir;  // stage pipeline: where gt.json and pred.json go
 };
 
 nlohmann::json evalDetectorStage(const EvalArgs& a) {
@@ -105,6 +107,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   o.pipeline.pointCategory.classifier =
       a.masks == "gt" ? nullptr : nets::pointClassifierFor(a.pointClassifier, a.classifierModel);
   o.pipeline.pointCategory.minProbability = a.pointClassifierProbability;
+  o.pipeline.pointCategory.weightScores = a.pointClassifierScores == "on";
   o.pipeline.categoryCheck.enabled =
       nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pipeline.pointCategory.classifier != nullptr);
   o.pipeline.categoryCheck.switchRatio = a.categorySwitchRatio;
@@ -126,10 +129,16 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   std::cout << ev.table();
   // Objects without points never reach the metrics as predictions: say so, or a broken depth
   // channel looks like a bad model.
-  if (ev.droppedObjects > 0)
-    std::cerr << "note: " << ev.droppedObjects
+  if (ev.droppedDistractors > 0)
+    std::cout << ev.droppedDistractors << " detection(s) dropped as distractors by the point classifier\n";
+  if (ev.droppedObjects > ev.droppedDistractors)
+    std::cerr << "note: " << ev.droppedObjects - ev.droppedDistractors
               << " detected object(s) were dropped before pose estimation (no valid depth in their mask); "
                  "see \"dropped_objects\" in the report\n";
+  if (!a.objectsDir.empty()) {
+    nets::writePipelineObjects(a.objectsDir, ev);
+    std::cout << "objects written to " << a.objectsDir << "/gt.json and pred.json (dtf metrics reads them)\n";
+  }
   nlohmann::json j = ev.toJson();
   j["stage"] = "pipeline";
   j["data"] = a.data;
@@ -140,7 +149,10 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["refine_points"] = a.refinePoints;
   j["point_classifier"] = {{"enabled", o.pipeline.pointCategory.classifier != nullptr},
                            {"model", o.pipeline.pointCategory.classifier ? a.classifierModel : ""},
-                           {"min_probability", a.pointClassifierProbability}};
+                           {"min_probability", a.pointClassifierProbability},
+                           {"weight_scores", o.pipeline.pointCategory.weightScores},
+                           {"distractor_class", o.pipeline.pointCategory.classifier &&
+                                                    (*o.pipeline.pointCategory.classifier)->config().distractorClass}};
   j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
                          {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
                          {"min_heatmap_score", o.pipeline.categoryCheck.minHeatmapScore}};
@@ -202,6 +214,9 @@ void registerEval(CLI::App& app) {
       ->check(CLI::Range(16, 100000))
       ->capture_default_str();
   cmd->add_option("--masks", args->masks, "stage pipeline: detector or gt (ground-truth masks)")->capture_default_str();
+  cmd->add_option("--objects", args->objectsDir,
+                  "stage pipeline: also write the true and predicted objects as DIR/gt.json and DIR/pred.json "
+                  "(the format of dtf metrics)");
   cmd->add_flag("--no-chamfer", args->noChamfer, "stage pipeline: skip meshes and the Chamfer distance");
   cmd->add_option("--point-classifier", args->pointClassifier,
                   "stage pipeline: on or off: the point classifier's opinion on each detection's category, before the pose "
@@ -213,6 +228,10 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--point-classifier-probability", args->pointClassifierProbability,
                   "stage pipeline: rename a detection when the classifier gives another category at least this")
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--point-classifier-scores", args->pointClassifierScores,
+                  "stage pipeline: on or off: multiply each object's score by the classifier's probability of its category")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("--category-check", args->categoryCheck,
                   "stage pipeline: auto (on with --refine when the point classifier is off), on or off: a second opinion on the detector's category "

@@ -2,6 +2,7 @@
 // [--validation-split test]] [--steps N] [--device cpu] [--threads N] [--resume]`: trains the
 // point classifier (core/nets/point_classifier_network.h) on the objects of DIR/scenes/<split>,
 // back-projected through their ground-truth masks, and scores it on the validation scenes.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -25,11 +26,11 @@ struct TrainClassifierArgs {
 void printScore(const nets::ClassifierScore& s) {
   std::cout << "validation: " << s.total() << " clouds, accuracy " << std::fixed << std::setprecision(3) << s.accuracy()
             << "\ntrue \\ called";
-  for (Category c : kCategories) std::cout << std::setw(8) << categoryName(c);
+  for (int c = 0; c < s.classes; ++c) std::cout << std::setw(11) << nets::pointClassName(c);
   std::cout << "\n";
-  for (int t = 0; t < kNumCategories; ++t) {
-    std::cout << std::left << std::setw(13) << categoryName(kCategories[t]) << std::right;
-    for (int p = 0; p < kNumCategories; ++p) std::cout << std::setw(8) << s.confusion[t][p];
+  for (int t = 0; t < s.classes; ++t) {
+    std::cout << std::left << std::setw(13) << nets::pointClassName(t) << std::right;
+    for (int p = 0; p < s.classes; ++p) std::cout << std::setw(11) << s.confusion[t][p];
     std::cout << "\n";
   }
 }
@@ -41,14 +42,18 @@ void runTrainClassifier(const TrainClassifierArgs& a) {
   if (a.steps > 0) config.training.steps = a.steps;
   const int minPoints = static_cast<int>(config.training.minPoints);
   nets::SceneSampleStats stats;
-  auto train = nets::loadSceneSamples(a.data, a.split, minPoints, 2048, &stats);
-  std::cout << "training clouds: " << train.size() << " objects of " << stats.frames << " frames (" << stats.skippedFewPoints
+  auto train = nets::loadSceneSamples(a.data, a.split, minPoints, 2048, &stats, config.distractorClass);
+  auto distractors = [](const std::vector<nets::PoseTrainingSample>& samples) {
+    return std::count_if(samples.begin(), samples.end(), [](const auto& s) { return s.category == Category::Distractor; });
+  };
+  std::cout << "training clouds: " << train.size() << " (" << distractors(train) << " distractors) of " << stats.frames << " frames (" << stats.skippedFewPoints
             << " with fewer than " << minPoints << " points skipped); " << torch::get_num_threads() << " thread(s), device "
             << a.device << "\n";
   std::vector<nets::PoseTrainingSample> validation;
   if (!a.validation.empty()) {
-    validation = nets::loadSceneSamples(a.validation, a.validationSplit, minPoints, 2048);
-    std::cout << "validation clouds: " << validation.size() << " objects of " << a.validation << "\n";
+    validation = nets::loadSceneSamples(a.validation, a.validationSplit, minPoints, 2048, nullptr, config.distractorClass);
+    std::cout << "validation clouds: " << validation.size() << " (" << distractors(validation) << " distractors) of "
+              << a.validation << "\n";
   }
   nlohmann::json provenance{{"data", a.data},           {"split", a.split},   {"validation", a.validation},
                             {"validation_split", a.validationSplit}, {"device", a.device}, {"config_file", a.config}};

@@ -37,6 +37,7 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
   auto trimRadius = [&](Category c) { return 0.75f * pose->meanSizes()[categoryIndex(c)].norm().item<float>(); };
   std::vector<std::vector<Eigen::Vector3f>> masked(detections.size());
   std::vector<Category> named(detections.size());
+  std::vector<std::optional<CategoryProbabilities>> probabilities(detections.size());
   for (size_t k = 0; k < detections.size(); ++k) {
     named[k] = detections[k].category;
     if (detections[k].category != Category::Distractor && !detections[k].mask.empty())
@@ -56,8 +57,10 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
       which.push_back(k);
     }
     std::vector<CategoryProbabilities> p = classifyPoints(*o.pointCategory.classifier, clouds);
-    for (size_t i = 0; i < which.size(); ++i)
+    for (size_t i = 0; i < which.size(); ++i) {
       named[which[i]] = chooseCategoryByPoints(named[which[i]], p[i], o.pointCategory);
+      probabilities[which[i]] = p[i];
+    }
     res.timing.classifierMs = msSince(t);
   }
   std::vector<PoseQuery> queries;
@@ -66,6 +69,13 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     PipelineDrop drop{static_cast<int>(k), d.category, d.score, ""};
     if (d.category == Category::Distractor) {
       drop.reason = "not one of the six categories";
+      res.dropped.push_back(drop);
+      continue;
+    }
+    if (named[k] == Category::Distractor) {
+      drop.reason = "the point classifier takes it for a distractor (p = " +
+                    std::to_string((*probabilities[k])[kDistractorClass]).substr(0, 4) + ")";
+      drop.distractor = true;
       res.dropped.push_back(drop);
       continue;
     }
@@ -81,7 +91,10 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     PipelineObject obj;
     obj.category = category;
     obj.detectedCategory = d.category;
+    obj.pointProbabilities = probabilities[k];
     obj.score = d.score;
+    if (probabilities[k] && o.pointCategory.weightScores)
+      obj.score *= (*probabilities[k])[static_cast<size_t>(pointClassIndex(category))];
     obj.detection = static_cast<int>(k);
     obj.points = static_cast<int>(pts.size());
     // The detector's v was read for its own category; a renamed object starts from the template

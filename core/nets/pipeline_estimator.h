@@ -5,6 +5,7 @@
 // field code. runPipeline adds the detector.
 #pragma once
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct PipelineObject {
   float score = 0;
   int detection = -1;       // index into the detections
   Category detectedCategory = Category::Bottle;  // the detector's, before the point classifier and the category check
+  std::optional<CategoryProbabilities> pointProbabilities;  // the point classifier's, when it ran on the object
   ObjectPose pose;
   std::vector<float> deformCode;  // v after refinement / inference
   int points = 0;           // valid depth points under the mask
@@ -50,6 +52,7 @@ struct PipelineDrop {
   Category category = Category::Bottle;
   float score = 0;
   std::string reason;
+  bool distractor = false;  // the point classifier took it for a distractor (else: too few depth points, or class 0)
 };
 
 // Per-stage wall times of one frame, milliseconds (sums over the frame's objects).

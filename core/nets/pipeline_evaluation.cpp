@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/common/atomic_file.h"
 #include "core/eval/metrics_report.h"
 #include "core/geometry/chamfer_distance.h"
 #include "core/geometry/surface_sampling.h"
@@ -55,6 +56,7 @@ nlohmann::json PipelineEvaluation::toJson() const {
           {"fps", fps()},
           {"frames", frames},
           {"dropped_objects", droppedObjects},
+          {"dropped_as_distractors", droppedDistractors},
           {"ms_per_frame",
            {{"detector", msPerFrame(time.detectorMs)},
             {"peaks", msPerFrame(time.peaksMs)},
@@ -93,6 +95,22 @@ std::string PipelineEvaluation::table() const {
   return s.str();
 }
 
+void writePipelineObjects(const std::filesystem::path& dir, const PipelineEvaluation& ev) {
+  std::filesystem::create_directories(dir);
+  nlohmann::json pred = nlohmann::json::parse(evalJsonString(ev.predictions, EvalFileKind::Prediction));
+  for (size_t f = 0; f < ev.details.size(); ++f)
+    for (size_t i = 0; i < ev.details[f].size(); ++i) {
+      const PredictionDetail& d = ev.details[f][i];
+      nlohmann::json& o = pred["frames"][f]["objects"][i];
+      o["detected_category"] = categoryName(d.detectedCategory);
+      o["points"] = d.points;
+      if (!d.heatmapScores.empty()) o["heatmap_scores"] = d.heatmapScores;
+      if (d.pointProbabilities) o["point_probabilities"] = *d.pointProbabilities;
+    }
+  writeEvalFile(dir / "gt.json", ev.truths, EvalFileKind::GroundTruth);
+  writeBytesAtomically(dir / "pred.json", pred.dump(1) + "\n");
+}
+
 PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, FieldModel& field,
                                     const std::filesystem::path& dataDir, const std::string& split,
                                     const PipelineEvalOptions& o, const std::function<void(int, int)>& progress) {
@@ -100,8 +118,9 @@ PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, 
   if (o.maxFrames > 0 && static_cast<int>(prefixes.size()) > o.maxFrames) prefixes.resize(o.maxFrames);
   PipelineOptions po = o.pipeline;
   po.meshes = o.chamfer;
-  std::vector<EvalFrame> truths, predictions;
   PipelineEvaluation ev;
+  std::vector<EvalFrame>& truths = ev.truths;
+  std::vector<EvalFrame>& predictions = ev.predictions;
   std::map<std::string, std::vector<Eigen::Vector3f>> truthPoints;  // cached per instance
   for (size_t f = 0; f < prefixes.size(); ++f) {
     RgbdFrame frame = readNocsFrame(prefixes[f]);
@@ -132,7 +151,14 @@ PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, 
     ev.time.meshMs += r.timing.meshMs;
     ev.time.objects += r.timing.objects;
     ev.droppedObjects += static_cast<int>(r.dropped.size());
-    for (const PipelineObject& obj : r.objects) pred.objects.push_back({obj.category, obj.pose, true, obj.score});
+    for (const PipelineDrop& d : r.dropped) ev.droppedDistractors += d.distractor;
+    std::vector<PredictionDetail> details;
+    for (const PipelineObject& obj : r.objects) {
+      pred.objects.push_back({obj.category, obj.pose, true, obj.score});
+      details.push_back({obj.detectedCategory, obj.pointProbabilities, obj.points,
+                         dets[static_cast<size_t>(obj.detection)].categoryScores});
+    }
+    ev.details.push_back(std::move(details));
     if (o.chamfer && frame.gt) {
       for (const GtObject& g : *frame.gt) {
         if (g.category == Category::Distractor || g.model.empty() || g.instanceId < 0) continue;

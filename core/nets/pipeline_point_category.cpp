@@ -9,8 +9,8 @@ namespace dtf::nets {
 
 Category chooseCategoryByPoints(Category detected, const CategoryProbabilities& p, const PointCategoryOptions& o) {
   const size_t best = static_cast<size_t>(std::max_element(p.begin(), p.end()) - p.begin());
-  if (kCategories[best] != detected && p[best] >= o.minProbability) return kCategories[best];
-  return detected;
+  if (p[best] < o.minProbability) return detected;
+  return best == kDistractorClass ? Category::Distractor : kCategories[best];
 }
 
 std::shared_ptr<PointClassifier> pointClassifierFor(const std::string& mode, const std::string& dir,

@@ -1,7 +1,10 @@
 // The pipeline's point classifier check: before the pose stage, each detection's points (its
 // mask's depth, trimmed with the widest category's radius so no category is cut short) go
 // through the point classifier (point_classifier_network.h); where it gives another category a
-// probability of at least minProbability, the object is renamed and posed as that category.
+// probability of at least minProbability, the object is renamed and posed as that category; where
+// a classifier with the distractor class is that sure the points are a distractor, the detection
+// is dropped. The object's score becomes the detector's times the classifier's probability of the
+// category it keeps, so that objects the points do not support rank below those they do.
 // Unlike the category check (pipeline_category_check.h), which poses and fits every plausible
 // category's shapes, it costs one small batched network pass per frame.
 #pragma once
@@ -20,10 +23,14 @@ struct PointCategoryOptions {
   // The classifier overrides the detector only when this sure: the detector is right on most
   // objects, and a wrong switch costs as much as a wrong name.
   float minProbability = 0.9f;
+  // Multiply each object's detector score by the classifier's probability of its category
+  // (session 14, validation: NOCS IoU50 +2.1 clean, +1.7 real style).
+  bool weightScores = true;
 };
 
-// The category to use: `detected` unless the classifier's most probable category is another with
-// at least options.minProbability.
+// The category to use: `detected` unless the classifier's most probable class is another with at
+// least options.minProbability. Category::Distractor (drop the detection) when that class is the
+// distractor class.
 Category chooseCategoryByPoints(Category detected, const CategoryProbabilities& probabilities,
                                 const PointCategoryOptions& options);
 

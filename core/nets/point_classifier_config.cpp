@@ -17,6 +17,7 @@ void checkProbability(double p, const char* key, const std::string& where) {
 json PointClassifierConfig::toJson() const {
   return json{{"points", points},
               {"scale_m", scaleM},
+              {"distractor_class", distractorClass},
               {"encoder",
                {{"sa1_centroids", encoder.sa1Centroids},
                 {"sa2_centroids", encoder.sa2Centroids},
@@ -44,9 +45,10 @@ json PointClassifierConfig::toJson() const {
 
 PointClassifierConfig pointClassifierConfigFromJson(const json& j, const std::string& where) {
   PointClassifierConfig c;
-  checkKeys(j, {"points", "scale_m", "encoder", "augmentation", "training", "comment"}, where);
+  checkKeys(j, {"points", "scale_m", "distractor_class", "encoder", "augmentation", "training", "comment"}, where);
   readField(j, "points", c.points, where);
   readField(j, "scale_m", c.scaleM, where);
+  readField(j, "distractor_class", c.distractorClass, where);
   if (j.contains("encoder")) {
     const json& e = j["encoder"];
     const std::string w = where + " encoder";

@@ -45,10 +45,14 @@ struct PointClassifierConfig {
   // Points are centred on their component-wise median and divided by this, one scale for every
   // category: an object's metric size is part of what tells a can from a bottle.
   double scaleM = 0.25;
+  // A seventh class, "none of the six": the scenes' distractors (NOCS class 0), which the detector
+  // sometimes takes for objects. A classifier without it (the session-13 model) has six outputs.
+  bool distractorClass = false;
   PointClassifierEncoder encoder;
   PointClassifierAugmentation augmentation;
   PointClassifierTraining training;
 
+  int classes() const { return distractorClass ? 7 : 6; }
   nlohmann::json toJson() const;
 };
 

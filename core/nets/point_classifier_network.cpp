@@ -16,7 +16,7 @@ PointClassifierImpl::PointClassifierImpl(const PointClassifierConfig& config) : 
   global_ = register_module("sa_global", SetAbstraction(l.global));
   head_ = register_module("head", torch::nn::Sequential(torch::nn::Linear(8 * w, e.headWidth),
                                                         torch::nn::LayerNorm(torch::nn::LayerNormOptions({e.headWidth})),
-                                                        torch::nn::ReLU(), torch::nn::Linear(e.headWidth, kNumCategories)));
+                                                        torch::nn::ReLU(), torch::nn::Linear(e.headWidth, config.classes())));
 }
 
 torch::Tensor PointClassifierImpl::forward(const torch::Tensor& points) {
@@ -41,8 +41,10 @@ std::vector<CategoryProbabilities> classifyPoints(PointClassifier& net,
   torch::Tensor p = torch::softmax(net->forward(torch::cat(batch).to(device)), 1).cpu().contiguous();
   std::vector<CategoryProbabilities> out(clouds.size());
   auto a = p.accessor<float, 2>();
-  for (size_t i = 0; i < clouds.size(); ++i)
-    for (int k = 0; k < kNumCategories; ++k) out[i][static_cast<size_t>(k)] = a[static_cast<int64_t>(i)][k];
+  for (size_t i = 0; i < clouds.size(); ++i) {
+    out[i].fill(0.0f);
+    for (int k = 0; k < net->config().classes(); ++k) out[i][static_cast<size_t>(k)] = a[static_cast<int64_t>(i)][k];
+  }
   return out;
 }
 

@@ -4,7 +4,8 @@
 // not: the object's whole metric shape (a bottle's neck, a mug's open top and handle, a can's
 // height). A small PointNet++ (two set-abstraction levels and a global one) reads the points,
 // centred on their median and divided by one scale for all categories, and gives a probability
-// for each of the six categories. It runs before the pose stage, so a renamed object is posed as
+// for each of the six categories, and optionally for "a distractor, none of the six" (the clutter
+// the detector sometimes fires on). It runs before the pose stage, so a renamed object is posed as
 // what it is (core/nets/pipeline_point_category.h).
 #pragma once
 #include <torch/torch.h>
@@ -13,17 +14,22 @@
 #include <array>
 #include <vector>
 
+#include "core/common/category.h"
 #include "core/nets/point_classifier_config.h"
 #include "core/nets/pointnet_set_abstraction.h"
 
 namespace dtf::nets {
 
-using CategoryProbabilities = std::array<float, 6>;  // kCategories order
+// kCategories order, then [kDistractorClass]: "none of the six" (0 from a six-class model).
+using CategoryProbabilities = std::array<float, 7>;
+constexpr size_t kDistractorClass = 6;
+// The class index of a category: categoryIndex, and kDistractorClass for Category::Distractor.
+inline int pointClassIndex(Category c) { return c == Category::Distractor ? static_cast<int>(kDistractorClass) : categoryIndex(c); }
 
 class PointClassifierImpl : public torch::nn::Module {
  public:
   explicit PointClassifierImpl(const PointClassifierConfig& config);
-  // points B x N x 3 (camera frame, metres). Returns B x 6 logits (kCategories order).
+  // points B x N x 3 (camera frame, metres). Returns B x config().classes() logits.
   torch::Tensor forward(const torch::Tensor& points);
   const PointClassifierConfig& config() const { return config_; }
 

@@ -56,6 +56,10 @@ std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vec
 }
 }  // namespace
 
+const std::string& pointClassName(int i) {
+  return categoryName(i == static_cast<int>(kDistractorClass) ? Category::Distractor : kCategories[static_cast<size_t>(i)]);
+}
+
 int ClassifierScore::total() const {
   int n = 0;
   for (const auto& row : confusion)
@@ -65,36 +69,41 @@ int ClassifierScore::total() const {
 
 double ClassifierScore::accuracy() const {
   int right = 0;
-  for (int c = 0; c < kNumCategories; ++c) right += confusion[static_cast<size_t>(c)][static_cast<size_t>(c)];
+  for (int c = 0; c < classes; ++c) right += confusion[static_cast<size_t>(c)][static_cast<size_t>(c)];
   return total() > 0 ? static_cast<double>(right) / total() : 0.0;
 }
 
 nlohmann::json ClassifierScore::toJson() const {
   nlohmann::json rows;
-  for (int t = 0; t < kNumCategories; ++t) {
+  for (int t = 0; t < classes; ++t) {
     nlohmann::json row;
-    for (int p = 0; p < kNumCategories; ++p) row[categoryName(kCategories[p])] = confusion[t][p];
-    rows[categoryName(kCategories[t])] = row;
+    for (int p = 0; p < classes; ++p) row[pointClassName(p)] = confusion[t][p];
+    rows[pointClassName(t)] = row;
   }
   return {{"clouds", total()}, {"accuracy", accuracy()}, {"confusion_true_by_predicted", rows}};
 }
 
 ClassifierScore scoreClassifier(PointClassifier& net, const std::vector<PoseTrainingSample>& samples, uint32_t seed) {
   ClassifierScore score;
+  score.classes = net->config().classes();
   std::mt19937 rng(seed);
   const size_t chunk = 64;
   for (size_t begin = 0; begin < samples.size(); begin += chunk) {
     std::vector<std::vector<Eigen::Vector3f>> clouds;
     const size_t end = std::min(samples.size(), begin + chunk);
     for (size_t i = begin; i < end; ++i) {
+      if (pointClassIndex(samples[i].category) >= score.classes) continue;
       auto c = spoiled(samples[i], samples, net->config().augmentation, rng);
       clouds.push_back(c.empty() ? samples[i].points : c);
     }
     auto probabilities = classifyPoints(net, clouds, seed + static_cast<uint32_t>(begin));
+    size_t next = 0;
     for (size_t i = begin; i < end; ++i) {
-      const auto& p = probabilities[i - begin];
+      const int truth = pointClassIndex(samples[i].category);
+      if (truth >= score.classes) continue;
+      const auto& p = probabilities[next++];
       const int predicted = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
-      score.confusion[static_cast<size_t>(categoryIndex(samples[i].category))][static_cast<size_t>(predicted)] += 1;
+      score.confusion[static_cast<size_t>(truth)][static_cast<size_t>(predicted)] += 1;
     }
   }
   return score;
@@ -106,14 +115,15 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress, const nlohmann::json& provenance) {
   const PointClassifierTraining& opt = config.training;
-  std::array<std::vector<size_t>, 6> byCategory;
+  const int classes = config.classes();
+  std::array<std::vector<size_t>, 7> byClass;
   for (size_t i = 0; i < train.size(); ++i)
-    if (categoryIndex(train[i].category) >= 0 && !train[i].points.empty())
-      byCategory[static_cast<size_t>(categoryIndex(train[i].category))].push_back(i);
-  for (int c = 0; c < kNumCategories; ++c)
-    if (byCategory[static_cast<size_t>(c)].empty())
-      throw InputError(outDir.string(), "no training cloud of category " + categoryName(kCategories[c]) +
-                                            ": a balanced batch needs all six");
+    if (pointClassIndex(train[i].category) < classes && !train[i].points.empty())
+      byClass[static_cast<size_t>(pointClassIndex(train[i].category))].push_back(i);
+  for (int c = 0; c < classes; ++c)
+    if (byClass[static_cast<size_t>(c)].empty())
+      throw InputError(outDir.string(), "no training cloud of class " + pointClassName(c) + ": a balanced batch needs all " +
+                                            std::to_string(classes));
   std::filesystem::create_directories(outDir);
   torch::manual_seed(opt.seed);
   PointClassifier net(config);
@@ -146,12 +156,12 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
     torch::manual_seed(opt.seed * 104729 + static_cast<uint64_t>(step));
     const double lr = cosineLearningRate(opt.learningRate, opt.learningRateFinal, opt.steps, step);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-    std::uniform_int_distribution<int> pickCategory(0, kNumCategories - 1);
+    std::uniform_int_distribution<int> pickCategory(0, classes - 1);
     std::vector<torch::Tensor> clouds;
     std::vector<int64_t> labels;
     for (int64_t b = 0; b < opt.batch; ++b) {
       const int c = pickCategory(rng);
-      const auto& pool = byCategory[static_cast<size_t>(c)];
+      const auto& pool = byClass[static_cast<size_t>(c)];
       const PoseTrainingSample& s = train[pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)]];
       auto cloud = spoiled(s, train, config.augmentation, rng);
       clouds.push_back(resamplePoints(cloud.empty() ? s.points : cloud, config.points, rng));

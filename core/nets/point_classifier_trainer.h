@@ -15,9 +15,10 @@
 
 namespace dtf::nets {
 
-// confusion[t][p]: clouds of true category t (kCategories order) called p.
+// confusion[t][p]: clouds of true class t (kCategories order, then the distractor class) called p.
 struct ClassifierScore {
-  std::array<std::array<int, 6>, 6> confusion{};
+  int classes = 6;  // rows and columns in use: 6, or 7 with the distractor class
+  std::array<std::array<int, 7>, 7> confusion{};
   int total() const;
   double accuracy() const;
   nlohmann::json toJson() const;
@@ -33,8 +34,12 @@ struct PointClassifierTrainingResult {
   ClassifierScore validation;  // on the validation samples (empty when none)
 };
 
+// The name of class index i: a category's, or "distractor" for kDistractorClass.
+const std::string& pointClassName(int i);
+
 // provenance goes into the manifest's "training" entry (data, command). Throws InputError when
-// a category has no training sample (a balanced batch needs all six).
+// a class has no training sample (a balanced batch needs all six, or seven). Samples of
+// Category::Distractor train the distractor class when the config has it and are skipped otherwise.
 PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
                                                    const std::vector<PoseTrainingSample>& train,
                                                    const std::vector<PoseTrainingSample>& validation,

@@ -14,16 +14,33 @@
 namespace dtf::nets {
 
 std::vector<PoseTrainingSample> loadSceneSamples(const std::filesystem::path& dataDir, const std::string& split,
-                                                 int minPoints, int maxPoints, SceneSampleStats* stats) {
+                                                 int minPoints, int maxPoints, SceneSampleStats* stats,
+                                                 bool withDistractors) {
   const std::filesystem::path dir = dataDir / "scenes" / split;
   std::vector<std::string> prefixes = listNocsFrames(dir);
   if (prefixes.empty()) throw InputError(dir.string(), "no frames (NNNN_color.png) in this folder");
   std::vector<PoseTrainingSample> out;
   SceneSampleStats st;
   std::mt19937 rng(7);
+  auto keepAtMost = [&](std::vector<Eigen::Vector3f>& points) {
+    if (static_cast<int>(points.size()) <= maxPoints) return;
+    std::shuffle(points.begin(), points.end(), rng);
+    points.resize(maxPoints);
+  };
   for (const std::string& prefix : prefixes) {
     RgbdFrame frame = readNocsFrame(prefix);
     ++st.frames;
+    if (withDistractors)
+      for (const MetaEntry& e : frame.meta) {
+        if (e.category != Category::Distractor) continue;
+        PoseTrainingSample s;
+        s.points = backProjectDepth(frame.depthMm, frame.intrinsics, frame.mask == e.instanceId);
+        if (static_cast<int>(s.points.size()) < minPoints) continue;
+        keepAtMost(s.points);
+        s.category = Category::Distractor;
+        s.instance = e.model;
+        out.push_back(std::move(s));
+      }
     if (!frame.gt) continue;
     for (const GtObject& obj : *frame.gt) {
       if (obj.instanceId < 0 || obj.category == Category::Distractor) continue;
@@ -35,10 +52,7 @@ std::vector<PoseTrainingSample> loadSceneSamples(const std::filesystem::path& da
         ++st.skippedFewPoints;
         continue;
       }
-      if (static_cast<int>(s.points.size()) > maxPoints) {
-        std::shuffle(s.points.begin(), s.points.end(), rng);
-        s.points.resize(maxPoints);
-      }
+      keepAtMost(s.points);
       s.category = obj.category;
       s.instance = obj.model;
       s.pose = obj.pose;

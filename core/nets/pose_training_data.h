@@ -22,8 +22,11 @@ struct SceneSampleStats {
 // Every object of every frame in dataDir/scenes/<split> whose gt.json entry has an instance id:
 // mask == id, valid depth, back-projected; at most maxPoints kept (random subset, seeded).
 // Throws InputError (from the frame reader) for unreadable frames; a split without frames too.
+// withDistractors: also the distractors of meta.txt (NOCS class 0: category Distractor, no pose),
+// which the point classifier's distractor class learns from; they are not counted in stats.
 std::vector<PoseTrainingSample> loadSceneSamples(const std::filesystem::path& dataDir, const std::string& split,
-                                                 int minPoints, int maxPoints, SceneSampleStats* stats = nullptr);
+                                                 int minPoints, int maxPoints, SceneSampleStats* stats = nullptr,
+                                                 bool withDistractors = false);
 
 // The canonical meshes dataDir/instances/<split>/<name>.ply of the instances named in `samples`,
 // with the metric size they have there (the first sample's).

@@ -8,11 +8,14 @@
 
 #include "core/common/error.h"
 #include "core/io/nocs_frame_reader.h"
+#include "core/nets/field_model_io.h"
+#include "core/nets/pipeline_estimator.h"
 #include "core/nets/pipeline_object_points.h"
 #include "core/nets/pipeline_point_category.h"
 #include "core/nets/point_classifier_augmentation.h"
 #include "core/nets/point_classifier_io.h"
 #include "core/nets/point_classifier_trainer.h"
+#include "core/nets/pose_model_io.h"
 #include "pose_test_objects.h"
 
 using namespace dtf;
@@ -29,18 +32,19 @@ PointClassifierConfig tinyConfig() {
   return readPointClassifierConfig(std::filesystem::path(DTF_SOURCE_DIR) / "assets/classifier/tiny.json");
 }
 
-// Six box "categories" that differ in size and aspect, each seen from the camera side at a random
-// position: a toy problem a working classifier learns in a few dozen steps.
-std::vector<PoseTrainingSample> toyClouds(int perCategory, uint32_t seed) {
-  const Eigen::Vector3d extents[6] = {{0.07, 0.24, 0.07}, {0.16, 0.06, 0.16}, {0.12, 0.08, 0.06},
-                                      {0.07, 0.11, 0.07}, {0.32, 0.22, 0.25}, {0.12, 0.10, 0.09}};
+// Six box "categories" that differ in size and aspect (and with `distractors` a seventh, flat
+// slab labelled Category::Distractor), each seen from the camera side at a random position: a
+// toy problem a working classifier learns in a few dozen steps.
+std::vector<PoseTrainingSample> toyClouds(int perCategory, uint32_t seed, bool distractors = false) {
+  const Eigen::Vector3d extents[7] = {{0.07, 0.24, 0.07}, {0.16, 0.06, 0.16}, {0.12, 0.08, 0.06}, {0.07, 0.11, 0.07},
+                                      {0.32, 0.22, 0.25}, {0.12, 0.10, 0.09}, {0.30, 0.02, 0.05}};
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<PoseTrainingSample> out;
   for (int i = 0; i < perCategory; ++i)
-    for (int c = 0; c < 6; ++c) {
+    for (int c = 0; c < (distractors ? 7 : 6); ++c) {
       PoseTrainingSample s;
-      s.category = kCategories[c];
+      s.category = c < 6 ? kCategories[c] : Category::Distractor;
       std::vector<Eigen::Vector3f> pts, normals;
       test::boxSurface(extents[c], 500, rng, pts, &normals);
       const Eigen::Vector3d t(0.2 * u(rng), 0.1 * u(rng), 0.8 + 0.2 * u(rng));
@@ -70,6 +74,42 @@ TEST(PointClassifierConfig, RoundTripsAndRejectsTyposAndBadValues) {
   bad({{"augmentation", {{"noise", 0.1}}}});
   bad({{"training", {{"batch", 0}}}});
   bad({{"training", {{"steps", "many"}}}});
+  bad({{"distractor_class", 1}});
+  EXPECT_EQ(c.classes(), 6);
+  c.distractorClass = true;
+  EXPECT_EQ(c.classes(), 7);
+  EXPECT_TRUE(pointClassifierConfigFromJson(c.toJson(), "round trip").distractorClass);
+}
+
+// With the distractor class the trainer learns seven classes (and needs clouds of each); without
+// it, distractor clouds are left out, so a six-class run is what it was before they existed.
+TEST(PointClassifierTrainer, LearnsTheDistractorClassOnlyWhenConfiguredForIt) {
+  torch::set_num_threads(1);
+  PointClassifierConfig c = tinyConfig();
+  c.training.steps = 200;  // as in the six-class toy test: the batch norms need it
+  c.distractorClass = true;
+  std::ostringstream log;
+  const auto train = toyClouds(6, 11, true);
+  const auto dir = freshDir("seven");
+  PointClassifierTrainingResult r = trainPointClassifier(c, train, toyClouds(4, 12, true), dir, torch::kCPU, false, log);
+  EXPECT_EQ(r.validation.classes, 7);
+  EXPECT_EQ(r.validation.total(), 28);
+  EXPECT_GT(r.validation.confusion[kDistractorClass][kDistractorClass], 2) << r.validation.toJson().dump();
+  EXPECT_TRUE(r.validation.toJson()["confusion_true_by_predicted"].contains("distractor"));
+  EXPECT_EQ(loadPointClassifier(dir)->config().classes(), 7);
+  // No distractor clouds: an error naming the class.
+  try {
+    trainPointClassifier(c, toyClouds(2, 1), {}, freshDir("seven_missing"), torch::kCPU, false, log);
+    FAIL() << "trained a distractor class without distractors";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("distractor"), std::string::npos) << e.what();
+  }
+  // Six classes: the distractor clouds are neither trained on nor scored.
+  c.distractorClass = false;
+  c.training.steps = 2;
+  r = trainPointClassifier(c, train, toyClouds(1, 12, true), freshDir("six"), torch::kCPU, false, log);
+  EXPECT_EQ(r.validation.classes, 6);
+  EXPECT_EQ(r.validation.total(), 6);
 }
 
 TEST(PointClassifier, GivesSixProbabilitiesThatDoNotDependOnWhereTheObjectIs) {
@@ -218,36 +258,80 @@ TEST(PointCategoryRule, OverridesTheDetectorOnlyWhenSure) {
   EXPECT_EQ(chooseCategoryByPoints(Category::Bottle, sureCan, o), Category::Can);
   EXPECT_EQ(chooseCategoryByPoints(Category::Bottle, unsure, o), Category::Bottle);
   EXPECT_EQ(chooseCategoryByPoints(Category::Can, sureCan, o), Category::Can);
+  CategoryProbabilities sureDistractor{0.05f, 0.0f, 0.0f, 0.05f, 0.0f, 0.0f, 0.9f};
+  CategoryProbabilities unsureDistractor{0.25f, 0.0f, 0.0f, 0.05f, 0.0f, 0.0f, 0.7f};
+  EXPECT_EQ(chooseCategoryByPoints(Category::Bowl, sureDistractor, o), Category::Distractor);
+  EXPECT_EQ(chooseCategoryByPoints(Category::Bowl, unsureDistractor, o), Category::Bowl);
 }
 
 // The shipped classifier (part of the repository: its absence is a failure) on the objects of
-// every demo frame, through their true masks: on the validation split it names 98.6% of such
-// clouds right, so fewer than 9 in 10 here means the model or the point path is broken.
+// every demo frame, through their true masks (the distractors of meta.txt too): on the
+// validation split it names 96.7% of such clouds right, so fewer than 9 in 10 here means the
+// model or the point path is broken.
 TEST(ShippedPointClassifier, NamesTheDemoObjectsFromTheirMaskedDepth) {
   torch::set_num_threads(1);
   const auto assets = std::filesystem::path(DTF_SOURCE_DIR) / "assets";
   PointClassifier net = loadPointClassifier(assets / "classifier");
-  int objects = 0, right = 0;
+  int objects = 0, right = 0, distractors = 0;
   for (const char* style : {"clean", "real"})
     for (const std::string& prefix : listNocsFrames(assets / "demo" / style)) {
       RgbdFrame frame = readNocsFrame(prefix);
       ASSERT_TRUE(frame.gt.has_value()) << prefix;
       std::vector<std::vector<Eigen::Vector3f>> clouds;
       std::vector<Category> truth;
-      for (const GtObject& g : *frame.gt) {
-        if (g.category == Category::Distractor) continue;
-        auto pts = maskedPoints(frame, frame.mask == g.instanceId);
+      for (const MetaEntry& e : frame.meta) {
+        auto pts = maskedPoints(frame, frame.mask == e.instanceId);
         if (pts.size() < 32) continue;
         clouds.push_back(std::move(pts));
-        truth.push_back(g.category);
+        truth.push_back(e.category);
       }
       auto p = classifyPoints(net, clouds);
       for (size_t i = 0; i < p.size(); ++i) {
         ++objects;
-        const size_t best = static_cast<size_t>(std::max_element(p[i].begin(), p[i].end()) - p[i].begin());
-        right += kCategories[best] == truth[i];
+        distractors += truth[i] == Category::Distractor;
+        const int best = static_cast<int>(std::max_element(p[i].begin(), p[i].end()) - p[i].begin());
+        right += best == pointClassIndex(truth[i]);
       }
     }
-  EXPECT_GE(objects, 30);  // 36 in the 8 demo frames
+  ASSERT_EQ(net->config().classes(), 7);
+  EXPECT_GE(objects - distractors, 30);  // 36 objects in the 8 demo frames
+  EXPECT_GE(distractors, 6);
   EXPECT_GE(10 * right, 9 * objects) << right << " of " << objects << " demo objects named right";
+}
+
+// In the pipeline, with the shipped models on a demo frame: a detection on a distractor (given
+// the detector's mistaken name, bowl) is dropped with a reason, and each kept object's score is
+// the detector's times the classifier's probability of its category.
+TEST(ShippedPointClassifier, DropsADistractorAndWeightsTheScoresInThePipeline) {
+  torch::set_num_threads(1);
+  const auto assets = std::filesystem::path(DTF_SOURCE_DIR) / "assets";
+  FieldModel field = loadFieldModel(assets / "field/model");
+  PoseNetwork pose = loadPoseModel(assets / "pose");
+  RgbdFrame frame = readNocsFrame((assets / "demo/clean/0002").string());
+  std::vector<Detection> dets = detectionsFromGroundTruth(frame, field);
+  const size_t objects = dets.size();
+  for (const MetaEntry& e : frame.meta)
+    if (e.category == Category::Distractor) {
+      Detection d;
+      d.category = Category::Bowl;
+      d.score = 0.6f;
+      d.mask = frame.mask == e.instanceId;
+      dets.push_back(d);
+    }
+  ASSERT_GT(dets.size(), objects);
+  PipelineOptions o;
+  o.pointCategory.classifier = std::make_shared<PointClassifier>(loadPointClassifier(assets / "classifier"));
+  PipelineResult r = estimateObjects(pose, field, frame, dets, o);
+  int droppedDistractors = 0;
+  for (const PipelineDrop& d : r.dropped)
+    if (d.detection >= static_cast<int>(objects) && d.reason.find("distractor") != std::string::npos) ++droppedDistractors;
+  EXPECT_GE(droppedDistractors, 1) << "no distractor of " << dets.size() - objects << " dropped";
+  for (const PipelineObject& obj : r.objects) {
+    ASSERT_TRUE(obj.pointProbabilities.has_value());
+    const float p = (*obj.pointProbabilities)[static_cast<size_t>(pointClassIndex(obj.category))];
+    EXPECT_FLOAT_EQ(obj.score, dets[static_cast<size_t>(obj.detection)].score * p);
+  }
+  o.pointCategory.weightScores = false;
+  for (const PipelineObject& obj : estimateObjects(pose, field, frame, dets, o).objects)
+    EXPECT_EQ(obj.score, dets[static_cast<size_t>(obj.detection)].score);
 }
