@@ -111,12 +111,18 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
       p.category = o.category;
       p.detectedCategory = o.detectedCategory;
       p.score = o.score;
+      p.detectorScore = o.detectorScore;
+      if (o.pointProbabilities) {
+        p.pointProbability = (*o.pointProbabilities)[static_cast<size_t>(nets::pointClassIndex(o.category))];
+        p.distractorProbability = (*o.pointProbabilities)[nets::kDistractorClass];
+      }
       p.pose = o.pose;
       p.deformCode = o.deformCode;
       p.meshPending = true;
       p.points = o.points;
       outcome.objects.push_back(std::move(p));
     }
+    for (const nets::PipelineDrop& d : result.dropped) ++(d.distractor ? outcome.droppedAsDistractors : outcome.droppedOther);
     matchToGroundTruth(outcome.objects, scene->groundTruth);
     outcome.loadSeconds = std::chrono::duration<double>(t1 - t0).count();
     outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

@@ -35,6 +35,9 @@ struct DetectionOutcome {
   std::string error;   // non-empty: the run failed (InputError text)
   double seconds = 0;  // wall time of the run, model loading excluded
   double loadSeconds = 0;
+  // Detections the pipeline left out: taken for distractors by the point classifier, or with
+  // too few depth points under their mask.
+  int droppedAsDistractors = 0, droppedOther = 0;
 };
 
 class DetectionJob {

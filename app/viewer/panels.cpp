@@ -177,7 +177,19 @@ void predictionTable(ViewerState& state) {
                           categoryName(p.detectedCategory).c_str());
     }
     ImGui::TableNextColumn();
-    ImGui::Text("%.2f", p.score);
+    // Greyed when the score is near zero: an object the points barely support.
+    if (p.score < 0.05f)
+      ImGui::TextDisabled("%.2f", p.score);
+    else
+      ImGui::Text("%.2f", p.score);
+    // A low score is the detector's doubt or the point classifier's: say whose.
+    if (ImGui::IsItemHovered()) {
+      if (p.pointProbability >= 0)
+        ImGui::SetTooltip("detector %.2f x point classifier %.2f (distractor %.2f)", p.detectorScore, p.pointProbability,
+                          p.distractorProbability);
+      else
+        ImGui::SetTooltip("detector %.2f", p.detectorScore);
+    }
     ImGui::TableNextColumn();
     ImGui::Text("%.0fx%.0fx%.0f", 100 * p.pose.size.x(), 100 * p.pose.size.y(), 100 * p.pose.size.z());
     if (p.groundTruth >= 0) {

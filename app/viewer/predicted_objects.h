@@ -13,7 +13,10 @@ namespace dtf::viewer {
 struct PredictedObject {
   Category category = Category::Bottle;
   Category detectedCategory = Category::Bottle;  // the detector's, before the pipeline's checks renamed it
-  float score = 0;
+  float score = 0;          // the detector's, times the point classifier's probability of the category
+  float detectorScore = 0;  // the heatmap peak's alone
+  // The point classifier's probability of the category and of "a distractor" (-1: it did not run).
+  float pointProbability = -1, distractorProbability = -1;
   ObjectPose pose;
   std::vector<float> deformCode;  // v (the editor starts from it)
   TriangleMesh mesh;              // canonical (diagonal 1), placed with similarityTransform(pose)

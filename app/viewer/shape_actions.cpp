@@ -32,6 +32,8 @@ bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
   s.precision(2);
   s << std::fixed << state.predictions.size() << " object(s) in " << outcome.seconds << " s";
   if (outcome.loadSeconds > 0.05) s << " (+" << outcome.loadSeconds << " s loading models)";
+  if (outcome.droppedAsDistractors > 0) s << "; " << outcome.droppedAsDistractors << " dropped as distractors";
+  if (outcome.droppedOther > 0) s << "; " << outcome.droppedOther << " without enough depth";
   state.detectStatus = s.str();
   return true;
 }

@@ -92,7 +92,7 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     obj.category = category;
     obj.detectedCategory = d.category;
     obj.pointProbabilities = probabilities[k];
-    obj.score = d.score;
+    obj.score = obj.detectorScore = d.score;
     if (probabilities[k] && o.pointCategory.weightScores)
       obj.score *= (*probabilities[k])[static_cast<size_t>(pointClassIndex(category))];
     obj.detection = static_cast<int>(k);

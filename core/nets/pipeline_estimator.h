@@ -37,7 +37,8 @@ struct PipelineOptions {
 
 struct PipelineObject {
   Category category = Category::Bottle;
-  float score = 0;
+  float score = 0;          // the detector's, times the point classifier's probability of the category when it ran
+  float detectorScore = 0;  // the detector's alone
   int detection = -1;       // index into the detections
   Category detectedCategory = Category::Bottle;  // the detector's, before the point classifier and the category check
   std::optional<CategoryProbabilities> pointProbabilities;  // the point classifier's, when it ran on the object

@@ -163,8 +163,12 @@ TEST(ShapeActions, StaleDetectionsAreDroppedAndEditingNeedsAnObject) {
   DetectionOutcome fresh = stale;
   fresh.sceneVersion = 4;
   fresh.objects[1].category = Category::Can;
+  fresh.droppedAsDistractors = 3;
   ASSERT_TRUE(applyDetections(state, fresh));
   EXPECT_EQ(state.predictions.size(), 2u);
+  // The status says what the pipeline left out, or the user wonders where a detection went.
+  EXPECT_NE(state.detectStatus.find("3 dropped as distractors"), std::string::npos) << state.detectStatus;
+  EXPECT_EQ(state.detectStatus.find("depth"), std::string::npos) << state.detectStatus;
   EXPECT_FALSE(editPrediction(state, 2));
   ASSERT_TRUE(editPrediction(state, 1));
   EXPECT_EQ(state.selectedPrediction, 1);
