@@ -186,6 +186,9 @@ void runEval(const EvalArgs& a) {
     for (const auto& [name, _] : stageRunners()) known += (known.empty() ? "" : ", ") + name;
     throw InputError("--stage", "unknown stage '" + a.stage + "' (known: " + known + ")");
   }
+  // Checked before the run, not after minutes of it.
+  if (!a.objectsDir.empty() && std::filesystem::exists(a.objectsDir) && !std::filesystem::is_directory(a.objectsDir))
+    throw InputError(a.objectsDir, "is a file: --objects needs a folder for gt.json and pred.json");
   // An empty split would print a table "over 0 frames" and exit 0: say what is missing instead.
   const std::filesystem::path scenes = std::filesystem::path(a.data) / "scenes" / a.split;
   if (!std::filesystem::is_directory(scenes)) throw InputError(scenes.string(), "no such folder (expected DIR/scenes/<split>)");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/eval/metrics_report.h"
 #include "core/geometry/chamfer_distance.h"
 #include "core/geometry/surface_sampling.h"
@@ -96,6 +97,8 @@ std::string PipelineEvaluation::table() const {
 }
 
 void writePipelineObjects(const std::filesystem::path& dir, const PipelineEvaluation& ev) {
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
+    throw InputError(dir.string(), "is a file: --objects needs a folder for gt.json and pred.json");
   std::filesystem::create_directories(dir);
   nlohmann::json pred = nlohmann::json::parse(evalJsonString(ev.predictions, EvalFileKind::Prediction));
   for (size_t f = 0; f < ev.details.size(); ++f)
