@@ -24,7 +24,7 @@ struct PointCategoryOptions {
   // objects, and a wrong switch costs as much as a wrong name.
   float minProbability = 0.9f;
   // Multiply each object's detector score by the classifier's probability of its category
-  // (session 14, validation: NOCS IoU50 +2.1 clean, +1.7 real style).
+  // (session 14, validation: NOCS IoU50 +2.1 clean, +1.5 real style).
   bool weightScores = true;
 };
 
