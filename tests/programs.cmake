@@ -63,7 +63,7 @@ if(TARGET dtf)
              '$<TARGET_FILE:dtf>' train classifier --data '${DTF_CLS}/set' --validation '${DTF_CLS}/set' --validation-split train --config '${PROJECT_SOURCE_DIR}/assets/classifier/tiny.json' --out '${DTF_CLS}/model' --steps 6 --threads 1
              test -s '${DTF_CLS}/model/classifier_manifest.json' && test -s '${DTF_CLS}/model/log.csv' && test -s '${DTF_CLS}/model/loss_curve.png'
              '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --model '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${DTF_CLS}/model' --out '${DTF_CLS}/r.json' --threads 1
-             grep -q '\"category\"' '${DTF_CLS}/r.json' && grep -q '\"point_probabilities\"' '${DTF_CLS}/r.json'")
+             grep -q '\"category\"' '${DTF_CLS}/r.json' && grep -q '\"point_probabilities\"' '${DTF_CLS}/r.json' && grep -q '\"detector_score\"' '${DTF_CLS}/r.json'")
   set_tests_properties(cli.train_classifier_then_detect PROPERTIES TIMEOUT 180
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
                        PASS_REGULAR_EXPRESSION "validation: [0-9]+ clouds, accuracy")

@@ -21,6 +21,8 @@ nlohmann::json poseObjectJson(const PipelineObject& o) {
                    {"size", {o.pose.size.x(), o.pose.size.y(), o.pose.size.z()}}};
   // The category check replaced the detector's category: keep what the detector said.
   if (o.detectedCategory != o.category) j["detected_category"] = categoryName(o.detectedCategory);
+  // The score is the detector's weighted by the point classifier: keep the detector's too.
+  if (o.score != o.detectorScore) j["detector_score"] = o.detectorScore;
   if (o.pointProbabilities) {
     nlohmann::json p = nlohmann::json::object();
     for (size_t k = 0; k < kCategories.size(); ++k) p[categoryName(kCategories[k])] = (*o.pointProbabilities)[k];
@@ -47,8 +49,6 @@ void PoseStage::run(const RgbdFrame& frame, const std::vector<Detection>& detect
     nlohmann::json& j = objects[o.detection];
     // Named: items() of a temporary would iterate a destroyed object (a crash seen in `dtf detect`).
     const nlohmann::json pose = poseObjectJson(o);
-    // The pose stage's score is the detector's weighted by the point classifier: keep both.
-    if (j.contains("score") && j["score"] != pose["score"]) j["detector_score"] = j["score"];
     for (auto it = pose.begin(); it != pose.end(); ++it) j[it.key()] = it.value();
     j["code"] = o.deformCode;
     j["pose_points"] = o.points;
