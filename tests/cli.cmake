@@ -32,6 +32,10 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --heading-check perhaps --threads 1)
   dtf_bad_input(eval_objects_is_a_file "needs a folder" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
                 --objects ${PROJECT_SOURCE_DIR}/README.md --out ${DTF_BAD}/e.json --threads 1)
+  dtf_bad_input(pose_subsets_zero "--pose-subsets" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
+                --model ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --pose-subsets 0 --threads 1)
+  dtf_bad_input(eval_pose_subsets_huge "--pose-subsets" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
+                --pose-subsets 1000 --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(eval_heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
                 --heading-check perhaps --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(bench_category_check_unknown "--category-check" $<TARGET_FILE:dtf> bench --end-to-end-only

@@ -46,12 +46,12 @@ if(TARGET dtf)
   # demo frames: the command runs and reports each one's stage (timings printed, never asserted).
   add_test(NAME cli.bench_end_to_end_with_checks
            COMMAND $<TARGET_FILE:dtf> bench --frames ${PROJECT_SOURCE_DIR}/assets/demo/clean --end-to-end-only
-                   --category-check on --heading-check on --repeats 1 --threads 1
+                   --category-check on --heading-check on --repeats 1 --threads 1 --pose-subsets 2
                    --detector ${PROJECT_SOURCE_DIR}/assets/detector --pose ${PROJECT_SOURCE_DIR}/assets/pose
                    --field ${PROJECT_SOURCE_DIR}/assets/field/model --classifier ${PROJECT_SOURCE_DIR}/assets/classifier)
   set_tests_properties(cli.bench_end_to_end_with_checks PROPERTIES TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
-                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*point classifier [0-9.]+ ms/frame.*category check [0-9.]+ ms/frame, heading check [0-9.]+ ms/frame")
+                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*point classifier [0-9.]+ ms/frame.*ms/object [(]2 point subsets[)].*category check [0-9.]+ ms/frame, heading check [0-9.]+ ms/frame")
 endif()
 
 if(TARGET dtf)
@@ -67,4 +67,18 @@ if(TARGET dtf)
   set_tests_properties(cli.train_classifier_then_detect PROPERTIES TIMEOUT 180
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
                        PASS_REGULAR_EXPRESSION "validation: [0-9]+ clouds, accuracy")
+endif()
+
+if(TARGET dtf)
+  # The decoding overrides of `dtf eval` and `dtf detect` (--weak-score-threshold,
+  # --pose-subsets) reach the run and its report, on the clean demo frames as a test split.
+  set(DTF_OVR ${CMAKE_CURRENT_BINARY_DIR}/decoding-overrides)
+  add_test(NAME cli.decoding_overrides_reach_the_reports
+           COMMAND bash -c "set -e; rm -rf '${DTF_OVR}'; mkdir -p '${DTF_OVR}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_OVR}/set/scenes/test'
+             '$<TARGET_FILE:dtf>' eval --data '${DTF_OVR}/set' --stage pipeline --no-chamfer --max-frames 1 --weak-score-threshold 0 --pose-subsets 2 --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --out '${DTF_OVR}/e.json' --threads 1
+             grep -q '\"weak_score_threshold\": 0.0' '${DTF_OVR}/e.json' && grep -q '\"pose_subsets\": 2' '${DTF_OVR}/e.json'
+             '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --model '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --weak-score-threshold 0.1 --pose-subsets 3 --out '${DTF_OVR}/r.json' --threads 1
+             grep -q '\"pose_subsets\": 3' '${DTF_OVR}/r.json' && echo overrides-ok")
+  set_tests_properties(cli.decoding_overrides_reach_the_reports PROPERTIES TIMEOUT 180
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "overrides-ok")
 endif()

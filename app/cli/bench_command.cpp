@@ -1,5 +1,5 @@
 // `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]
-// [--heading-check M] [--point-classifier on|off]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
+// [--heading-check M] [--point-classifier on|off] [--pose-subsets K]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
 // runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
 // FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
 // time them per object. Medians over all runs. BENCH.json:
@@ -31,6 +31,7 @@ struct BenchArgs {
   std::string frames = "assets/demo", out, detector = "assets/detector", pose = "assets/pose", field = "assets/field/model",
               device = "cpu";
   int repeats = 5, refine = 2, threads = 0;
+  int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
   std::string headingCheck = "auto";   // the same
   std::string pointClassifier = "on", classifier = "assets/classifier";
@@ -74,6 +75,7 @@ void runBench(const BenchArgs& a) {
   std::vector<double> det, peaks, classifier, posePerObject, check, heading, endToEnd, refine, code, mesh;
   int width = 0, height = 0, objects = 0;
   nets::PipelineOptions plain;
+  plain.poseSubsets = a.poseSubsets;
   plain.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifier);
   plain.categoryCheck.enabled = categoryCheck;
   if (plain.categoryCheck.enabled) plain.categoryCheck.shapes = nets::categoryShapeSet(field);
@@ -81,6 +83,7 @@ void runBench(const BenchArgs& a) {
   if (plain.headingCheck.enabled) plain.headingCheck.weights = nets::plainFieldWeights(field);
   nets::PipelineOptions full;
   full.refineIterations = a.refine;
+  full.poseSubsets = a.poseSubsets;
   full.inferCode = true;
   full.meshes = true;
   for (const std::string& prefix : prefixes) {
@@ -126,6 +129,7 @@ void runBench(const BenchArgs& a) {
                       {"category_check", plain.categoryCheck.enabled},
                       {"heading_check", plain.headingCheck.enabled},
                       {"threads", torch::get_num_threads()},
+                      {"pose_subsets", a.poseSubsets},
                       {"device", a.device},
                       {"resolution", {width, height}},
                       {"detector_input", {detector.config.inputWidth, detector.config.inputHeight}},
@@ -137,7 +141,8 @@ void runBench(const BenchArgs& a) {
             << " thread(s)\n"
             << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms";
   if (plain.pointCategory.classifier) std::cout << ", point classifier " << median(classifier) << " ms/frame";
-  std::cout << ", pose " << median(posePerObject) << " ms/object";
+  std::cout << ", pose " << median(posePerObject) << " ms/object (" << a.poseSubsets << " point subset"
+            << (a.poseSubsets == 1 ? "" : "s") << ")";
   if (plain.categoryCheck.enabled) std::cout << ", category check " << median(check) << " ms/frame";
   if (plain.headingCheck.enabled) std::cout << ", heading check " << median(heading) << " ms/frame";
   std::cout << "\n";
@@ -157,6 +162,9 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--out", args->out, "BENCH.json");
   cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
+  cmd->add_option("--pose-subsets", args->poseSubsets, "random point subsets the pose regression reads per object, its estimates combined (1: one pass, faster and noisier)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->add_flag("--end-to-end-only", args->endToEndOnly,
                "time only the end-to-end runs (no refinement, code inference or meshes)");
   cmd->add_option("--category-check", args->categoryCheck,

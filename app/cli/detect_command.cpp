@@ -15,6 +15,7 @@
 // (core/nets/detector_stage.h): see makeStages below.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/command.h"
@@ -39,6 +40,8 @@ struct DetectArgs {
   // The pose stage (issue 7): on when the pose model folder exists (or is given).
   std::string poseModel = "assets/pose", fieldModel = "assets/field/model", meshes, boxes;
   int refine = 0;
+  int poseSubsets = nets::PipelineOptions{}.poseSubsets;
+  std::optional<double> weakScoreThreshold;  // overrides the detector config's
   bool noPose = false;
   std::string categoryCheck = "auto", headingCheck = "auto";
   std::string pointClassifier = "on", classifierModel = "assets/classifier";
@@ -70,6 +73,7 @@ class OwnedPoseStage : public nets::DetectionStage {
   static nets::PipelineOptions options(const DetectArgs& a) {
     nets::PipelineOptions o;
     o.refineIterations = a.refine;
+    o.poseSubsets = a.poseSubsets;
     o.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifierModel);
     o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pointCategory.classifier != nullptr);
     o.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
@@ -105,6 +109,7 @@ void runDetect(const DetectArgs& a) {
       throw InputError(png, "must be a .png file name (the picture is a PNG)");
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
+  if (a.weakScoreThreshold) model.config.weakScoreThreshold = *a.weakScoreThreshold;
   RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
   for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
   requireDepthReadings(frame);
@@ -157,6 +162,11 @@ void registerDetect(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--field", args->fieldModel, "field model folder (codes, refinement, meshes)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
+      ->capture_default_str();
+  cmd->add_option("--weak-score-threshold", args->weakScoreThreshold, "peaks from this score up to the detector's threshold count where no stronger peak of their category shares their foreground (default: the detector config's weakScoreThreshold; 0 = none)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--pose-subsets", args->poseSubsets, "random point subsets the pose regression reads per object, its estimates combined (1: one pass, faster and noisier)")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_option("--point-classifier", args->pointClassifier,
                   "on or off: the point classifier's opinion on each detection's category from its masked depth, "

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "app/cli/command.h"
 #include "core/common/atomic_file.h"
@@ -36,6 +37,7 @@ struct EvalArgs {
   // The full pipeline (issue 7).
   std::string poseModel = "assets/pose", masks = "detector";
   int refine = 0;
+  int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   int refineSteps = nets::SdfAlignmentOptions{}.steps, refinePoints = nets::SdfAlignmentOptions{}.maxPoints;
   bool noChamfer = false;
   std::string pointClassifier = "on", classifierModel = "assets/classifier";
@@ -47,11 +49,19 @@ struct EvalArgs {
   std::string headingCheck = "auto";
   field::HeadingSearchOptions heading;
   std::string objectsDir;  // stage pipeline: where gt.json and pred.json go
+  std::optional<double> weakScoreThreshold;  // overrides the detector config's
 };
+
+// The detector with the command's decoding overrides.
+nets::DetectorModel loadDetector(const EvalArgs& a, torch::Device device) {
+  nets::DetectorModel model = nets::DetectorModel::load(a.detectorModel, device);
+  if (a.weakScoreThreshold) model.config.weakScoreThreshold = *a.weakScoreThreshold;
+  return model;
+}
 
 nlohmann::json evalDetectorStage(const EvalArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
-  nets::DetectorModel model = nets::DetectorModel::load(a.detectorModel, device);
+  nets::DetectorModel model = loadDetector(a, device);
   std::unique_ptr<nets::FieldCodeTable> codes;
   if (!a.field.empty()) {
     std::cout << "reference codes from " << a.field << " ...\n";
@@ -71,6 +81,7 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
   j["data"] = a.data;
   j["split"] = a.split;
   j["model"] = a.detectorModel;
+  j["weak_score_threshold"] = model.config.weakScoreThreshold;
   j["field"] = a.field;
   j["threads"] = torch::get_num_threads();
   j["device"] = a.device;
@@ -98,9 +109,10 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   nets::FieldModel field = nets::loadFieldModel(fieldDir, device);
   nets::PoseNetwork pose = nets::loadPoseModel(a.poseModel, device);
   std::unique_ptr<nets::DetectorModel> detector;
-  if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(nets::DetectorModel::load(a.detectorModel, device));
+  if (a.masks == "detector") detector = std::make_unique<nets::DetectorModel>(loadDetector(a, device));
   nets::PipelineEvalOptions o;
   o.pipeline.refineIterations = a.refine;
+  o.pipeline.poseSubsets = a.poseSubsets;
   o.pipeline.refine.alignment.steps = a.refineSteps;
   o.pipeline.refine.alignment.maxPoints = a.refinePoints;
   // Ground-truth masks come with the true categories: nothing for the classifier to correct.
@@ -163,8 +175,10 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
                         {"points", a.heading.points},
                         {"translation_steps", a.heading.translationSteps}};
   j["pose_model"] = a.poseModel;
+  j["pose_subsets"] = a.poseSubsets;
   j["field"] = fieldDir;
   j["detector"] = a.masks == "detector" ? a.detectorModel : "";
+  if (detector) j["weak_score_threshold"] = detector->config.weakScoreThreshold;
   j["threads"] = torch::get_num_threads();
   j["device"] = a.device;
   return j;
@@ -210,6 +224,9 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--max-frames", args->maxFrames, "evaluate only the first N frames (0 = all)")->capture_default_str();
   cmd->add_option("--pose", args->poseModel, "pose model folder (stage pipeline)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
+  cmd->add_option("--pose-subsets", args->poseSubsets, "stage pipeline: " "random point subsets the pose regression reads per object, its estimates combined (1: one pass, faster and noisier)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->add_option("--refine-steps", args->refineSteps, "stage pipeline: gradient steps of each IR alignment")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
@@ -232,6 +249,8 @@ void registerEval(CLI::App& app) {
                   "stage pipeline: rename a detection when the classifier gives another category at least this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--weak-score-threshold", args->weakScoreThreshold, "peaks from this score up to the detector's threshold count where no stronger peak of their category shares their foreground (default: the detector config's weakScoreThreshold; 0 = none)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--point-classifier-scores", args->pointClassifierScores,
                   "stage pipeline: on or off: multiply each object's score by the classifier's probability of its category")
       ->check(CLI::IsMember({"on", "off"}))

@@ -112,6 +112,7 @@ const std::map<std::string, Field>& fields() {
       {"checkpointEvery", field(&DetectorConfig::checkpointEvery, 1, 1e8)},
       {"topK", field(&DetectorConfig::topK, 1, 10000)},
       {"scoreThreshold", field(&DetectorConfig::scoreThreshold, 0.0, 1.0)},
+      {"weakScoreThreshold", field(&DetectorConfig::weakScoreThreshold, 0.0, 1.0)},
       {"minDistancePx", field(&DetectorConfig::minDistancePx, 0.0, 1e4)},
       {"minDistanceM", perCategoryMetres(&DetectorConfig::minDistanceM)},
       {"maskThreshold", field(&DetectorConfig::maskThreshold, 0.0, 1.0)},

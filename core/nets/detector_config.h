@@ -52,6 +52,10 @@ struct DetectorConfig {
   // Peak extraction and masks.
   int topK = 64;
   double scoreThreshold = 0.3;
+  // Peaks from this score up to scoreThreshold (0: none) are weak: kept, except where one lies
+  // on the foreground of a strong peak of its own category (detector_mask_assignment.h), where
+  // it is most likely a second maximum on that object and would take part of its mask.
+  double weakScoreThreshold = 0;
   double minDistancePx = 10.0;  // in full-resolution pixels; 0 turns the suppression off
   // The same in metres at the stronger peak's depth, per category of that peak (bottle .. mug;
   // 0: off; the larger of the two distances applies): a laptop's duplicate peaks lie farther

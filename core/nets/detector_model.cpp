@@ -25,7 +25,8 @@ std::vector<Detection> decodeDetections(const DetectorOutput& out, const Detecto
   const double cell = double(fullSize.width) / config.outputWidth();  // full-res pixels per grid cell
   PeakOptions po;
   po.topK = config.topK;
-  po.scoreThreshold = config.scoreThreshold;
+  const bool withWeak = config.weakScoreThreshold > 0 && config.weakScoreThreshold < config.scoreThreshold;
+  po.scoreThreshold = withWeak ? config.weakScoreThreshold : config.scoreThreshold;
   po.minDistance = config.minDistancePx / cell;
   const bool metric = std::any_of(config.minDistanceM.begin(), config.minDistanceM.end(), [](double m) { return m > 0; });
   if (metric && focalPx > 0 && depthMm.size() == fullSize && depthMm.type() == CV_16UC1) {
@@ -58,7 +59,12 @@ std::vector<Detection> decodeDetections(const DetectorOutput& out, const Detecto
   const double sx = double(fullSize.width) / config.outputWidth(), sy = double(fullSize.height) / config.outputHeight();
   std::vector<cv::Point2d> centers;
   for (const auto& p : peaks) centers.emplace_back((p.x + 0.5) * sx - 0.5, (p.y + 0.5) * sy - 0.5);
-  cv::Mat labels = assignForegroundToPeaks(foreground, centers, 2 * cell);
+  PeakStrength strength;
+  for (const auto& p : peaks) {
+    strength.weak.push_back(p.score < config.scoreThreshold);
+    strength.category.push_back(p.categoryIndex);
+  }
+  cv::Mat labels = assignForegroundToPeaks(foreground, centers, 2 * cell, withWeak ? &strength : nullptr);
 
   auto codes = out.codes[0].to(torch::kCPU, torch::kFloat).contiguous();
   auto ca = codes.accessor<float, 3>();
@@ -70,6 +76,7 @@ std::vector<Detection> decodeDetections(const DetectorOutput& out, const Detecto
     d.centerPx = centers[k];
     for (int64_t c = 0; c < codes.size(0); ++c) d.code.push_back(ca[c][peaks[k].y][peaks[k].x]);
     d.mask = labels == static_cast<int>(k);
+    if (withWeak && strength.weak[k] && cv::countNonZero(d.mask) == 0) continue;  // a second maximum on a found object
     for (int64_t c = 0; c < heat.size(0); ++c) {
       float best = 0;
       for (int y = std::max(0, peaks[k].y - 1); y <= std::min<int>(heat.size(1) - 1, peaks[k].y + 1); ++y)

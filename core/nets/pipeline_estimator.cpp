@@ -110,7 +110,7 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     res.objects.push_back(std::move(obj));
   }
   auto t = Clock::now();
-  std::vector<ObjectPose> poses = estimatePoses(pose, queries);
+  std::vector<ObjectPose> poses = estimatePoses(pose, queries, 1, o.poseSubsets);
   res.timing.poseMs = msSince(t);
   if (o.categoryCheck.enabled) {
     t = Clock::now();
@@ -145,6 +145,7 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
       t = Clock::now();
       RefineOptions ro = o.refine;
       ro.iterations = o.refineIterations;
+      ro.poseSubsets = o.poseSubsets;
       RefineResult r = refinePose(pose, field, queries[i], obj.pose, ro);
       obj.pose = r.pose;
       obj.deformCode = r.deformCode;

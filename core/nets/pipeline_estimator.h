@@ -24,7 +24,10 @@ namespace dtf::nets {
 
 struct PipelineOptions {
   int refineIterations = 0;  // IR iterations (0 = the regression alone)
-  RefineOptions refine;      // its iterations field is replaced by refineIterations
+  RefineOptions refine;      // its iterations and poseSubsets fields are replaced by the ones here
+  // Random point subsets the pose regression reads per object (estimatePoses; 1 = one pass,
+  // about four times faster, and noisier).
+  int poseSubsets = 4;
   int minPoints = 32;        // fewer valid depth points under a mask: the object is dropped
   bool trimMaskBleed = true; // drop masked points far from the object (pipeline_object_points.h)
   bool inferCode = false;    // replace the detector's v by auto-decoding the observed points

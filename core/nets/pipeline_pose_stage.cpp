@@ -53,6 +53,7 @@ void PoseStage::run(const RgbdFrame& frame, const std::vector<Detection>& detect
     j["code"] = o.deformCode;
     j["pose_points"] = o.points;
     j["refine_iterations"] = options_.refineIterations;
+    j["pose_subsets"] = options_.poseSubsets;
     if (!meshesDir_.empty()) {
       GltfScene scene;
       scene.frame = GltfFrame::OpenCvCamera;

@@ -35,9 +35,11 @@ std::vector<CategoryProbabilities> classifyPoints(PointClassifier& net,
   torch::NoGradGuard noGrad;
   net->eval();
   const torch::Device device = net->parameters().front().device();
-  std::mt19937 rng(seed);
   std::vector<torch::Tensor> batch;
-  for (const auto& c : clouds) batch.push_back(resamplePoints(c, net->config().points, rng));
+  for (const auto& c : clouds) {
+    std::mt19937 rng(cloudSeed(seed, c));
+    batch.push_back(resamplePoints(c, net->config().points, rng));
+  }
   torch::Tensor p = torch::softmax(net->forward(torch::cat(batch).to(device)), 1).cpu().contiguous();
   std::vector<CategoryProbabilities> out(clouds.size());
   auto a = p.accessor<float, 2>();

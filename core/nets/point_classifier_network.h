@@ -41,8 +41,9 @@ class PointClassifierImpl : public torch::nn::Module {
 TORCH_MODULE(PointClassifier);
 
 // Softmax probabilities of each cloud (one batched pass; each resampled to config().points with a
-// generator seeded by `seed`, so a frame classifies the same every run). An empty cloud throws
-// std::invalid_argument.
+// generator seeded by `seed` and the cloud itself (cloudSeed), so a cloud classifies the same
+// every run, whatever else is in the batch). An empty cloud throws std::invalid_argument. (A
+// mean over four subsets, like the pose stage's, measured no better on validation, session 15.)
 std::vector<CategoryProbabilities> classifyPoints(PointClassifier& net,
                                                   const std::vector<std::vector<Eigen::Vector3f>>& clouds,
                                                   uint32_t seed = 17);

@@ -34,6 +34,21 @@ torch::Tensor resamplePoints(const std::vector<Eigen::Vector3f>& points, int64_t
   return out;
 }
 
+uint32_t cloudSeed(uint32_t seed, const std::vector<Eigen::Vector3f>& points) {
+  // FNV-1a over the seed, the count and the bytes of the first, middle and last points.
+  uint32_t h = 2166136261u;
+  const auto mix = [&h](const void* data, size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ b[i]) * 16777619u;
+  };
+  const uint64_t count = points.size();
+  mix(&seed, sizeof seed);
+  mix(&count, sizeof count);
+  if (!points.empty())
+    for (size_t i : {size_t{0}, points.size() / 2, points.size() - 1}) mix(points[i].data(), 3 * sizeof(float));
+  return h;
+}
+
 PoseBatch makePoseBatch(const std::vector<const PoseTrainingSample*>& samples, int64_t pointsPerObject,
                         const std::map<std::string, std::vector<Eigen::Vector3f>>& modelPoints, int64_t modelPointCount,
                         const PoseFieldLink* field, std::mt19937& rng, torch::Device device) {

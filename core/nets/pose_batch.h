@@ -18,6 +18,11 @@ namespace dtf::nets {
 // there are enough, else all of them plus random repeats. Throws std::invalid_argument when empty.
 torch::Tensor resamplePoints(const std::vector<Eigen::Vector3f>& points, int64_t n, std::mt19937& rng);
 
+// A seed for one cloud's draws at inference, from `seed` and the cloud itself (its size and a
+// few of its points): an object's pose or class then depends on its own points only, not on
+// which other objects share the frame's batch or in what order.
+uint32_t cloudSeed(uint32_t seed, const std::vector<Eigen::Vector3f>& points);
+
 struct PoseBatch {
   torch::Tensor points;       // B x N x 3
   torch::Tensor category;     // B int64

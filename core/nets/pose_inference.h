@@ -19,8 +19,23 @@ struct PoseQuery {
   std::vector<float> deformCode;        // v
 };
 
-// One pose per query (same order). Deterministic for a given seed. Throws std::invalid_argument
-// for a query without points or with codes of the wrong length.
-std::vector<ObjectPose> estimatePoses(PoseNetwork& net, const std::vector<PoseQuery>& queries, uint32_t seed = 1);
+// One pose per query (same order). Deterministic for a given seed; each object's draws depend
+// on its own points only (cloudSeed), not on the other queries. Throws std::invalid_argument for
+// a query without points or with codes of the wrong length, or for subsets < 1.
+//
+// subsets > 1: the network reads that many random subsets of each object's points (one batch)
+// and the estimates are combined: the medoid rotation and the means of the estimates within
+// 15 degrees of it. One subset's estimate varies a lot with the draw (on validation, 5°5cm
+// mAP moved by 5 points between seeds); four cut that spread and raised the mean, at four times
+// the pose network's time (assets/pose/COMMAND.md, session 15).
+std::vector<ObjectPose> estimatePoses(PoseNetwork& net, const std::vector<PoseQuery>& queries, uint32_t seed = 1,
+                                      int subsets = 1);
+
+// One pose from several estimates of the same object: the medoid rotation (the one nearest the
+// others in total angle; for categories symmetric about y, the angle between y axes), and the
+// means of the estimates within 15 degrees of it: translation, size and, for the others, the
+// rotation (chordal mean, projected back onto the rotations). A wrong mode in a few estimates
+// (a heading turned half round) then neither wins nor drags the mean. Throws on none.
+ObjectPose combinePoseEstimates(const std::vector<ObjectPose>& estimates, Category category);
 
 }  // namespace dtf::nets

@@ -30,7 +30,7 @@ RefineResult refinePose(PoseNetwork& net, FieldModel& field, const PoseQuery& fu
     if (it > 0) {
       // Re-run the regression on the updated points and code; keep it only if the field fits better.
       current.deformCode = res.deformCode;
-      ObjectPose again = estimatePoses(net, {current}, 1 + it)[0];
+      ObjectPose again = estimatePoses(net, {current}, 1 + it, o.poseSubsets)[0];
       if (fieldFitLoss(field, query.category, res.deformCode, current.points, again, clamp) <
           fieldFitLoss(field, query.category, res.deformCode, current.points, res.pose, clamp))
         res.pose = again;

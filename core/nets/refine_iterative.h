@@ -22,6 +22,7 @@ struct RefineOptions {
   // evaluating the field on all of them several times an iteration was half the refinement's
   // time (session 9), for a mean that a few thousand give as well.
   int maxPoints = 2048;
+  int poseSubsets = 1;  // the re-run regression's subsets (estimatePoses)
 };
 
 struct RefineResult {

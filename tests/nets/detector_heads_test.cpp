@@ -274,13 +274,38 @@ TEST(DetectorMasks, ForegroundIsSplitAmongPeaksByComponentAndDistance) {
   EXPECT_EQ(cv::countNonZero(labels == -1), 60 * 100 - 40 * 20 - 100 - 9);
 }
 
+TEST(DetectorMasks, AWeakPeakOnAStrongPeaksObjectOfItsCategoryHandsItsPixelsOver) {
+  cv::Mat fg(60, 120, CV_8UC1, cv::Scalar(0));
+  fg(cv::Rect(10, 10, 40, 20)).setTo(255);  // strong peak 0 (category 1) and weak peak 1 (category 1)
+  fg(cv::Rect(60, 10, 40, 20)).setTo(255);  // strong peak 2 (category 1) and weak peak 3 (category 4)
+  fg(cv::Rect(10, 40, 10, 10)).setTo(255);  // weak peak 4 alone
+  fg(cv::Rect(41, 31, 3, 3)).setTo(255);    // no peak, 6.1 px from weak peak 1: adopted, so handed to 0
+  const std::vector<cv::Point2d> peaks = {{20, 20}, {40, 25}, {70, 20}, {90, 20}, {15, 45}};
+  PeakStrength strength{{false, true, false, true, true}, {1, 1, 1, 4, 2}};
+  cv::Mat labels = assignForegroundToPeaks(fg, peaks, 8.0, &strength);
+  EXPECT_EQ(cv::countNonZero(labels == 1), 0);         // merged into peak 0
+  EXPECT_EQ(cv::countNonZero(labels == 0), 40 * 20 + 9);
+  EXPECT_EQ(labels.at<int>(25, 45), 0);
+  EXPECT_EQ(labels.at<int>(32, 42), 0);                // the adopted fragment too
+  EXPECT_EQ(labels.at<int>(20, 65), 2);                // another category's weak peak splits as usual
+  EXPECT_EQ(labels.at<int>(20, 95), 3);
+  EXPECT_EQ(cv::countNonZero(labels == 4), 100);       // alone: kept
+  // Without strengths the weak peak 1 takes its half, as any peak.
+  cv::Mat plain = assignForegroundToPeaks(fg, peaks, 8.0);
+  EXPECT_GT(cv::countNonZero(plain == 1), 0);
+  EXPECT_EQ(cv::countNonZero(plain == 3), cv::countNonZero(labels == 3));
+}
+
 TEST(DetectorConfig, RoundTripsAndRejectsTyposAndBadValues) {
   DetectorConfig c;
   c.baseWidth = 24;
   c.scoreThreshold = 0.25;
+  c.weakScoreThreshold = 0.05;
   DetectorConfig back = detectorConfigFromJson(detectorConfigToJson(c), "test");
   EXPECT_EQ(back.baseWidth, 24);
   EXPECT_DOUBLE_EQ(back.scoreThreshold, 0.25);
+  EXPECT_DOUBLE_EQ(back.weakScoreThreshold, 0.05);
+  EXPECT_THROW(detectorConfigFromJson({{"weakScoreThreshold", 1.5}}, "x.json"), dtf::InputError);
   EXPECT_THROW(detectorConfigFromJson({{"baseWidht", 16}}, "x.json"), dtf::InputError);
   EXPECT_THROW(detectorConfigFromJson({{"baseWidth", 1.5}}, "x.json"), dtf::InputError);
   EXPECT_THROW(detectorConfigFromJson({{"inputWidth", 100}}, "x.json"), dtf::InputError);  // not a multiple of 8

@@ -125,10 +125,15 @@ TEST(PointClassifier, GivesSixProbabilitiesThatDoNotDependOnWhereTheObjectIs) {
   float sum = 0;
   for (float x : p[0]) sum += x;
   EXPECT_NEAR(sum, 1.0f, 1e-5);
-  // Centred on its median: the same object elsewhere in the camera frame reads the same (the same
-  // resampling, since both calls start from the same seed).
-  std::vector<CategoryProbabilities> again = classifyPoints(net, {moved});
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(again[0][k], classifyPoints(net, {clouds[0].points})[0][k], 1e-4);
+  // Centred on its median: the same points elsewhere in the camera frame read the same. (Through
+  // forward(): classifyPoints draws each cloud's subset from a seed of its own coordinates.)
+  torch::Tensor x = torch::rand({2, 64, 3});
+  net->eval();
+  torch::Tensor shifted = x + torch::tensor({0.3f, -0.1f, 0.4f}).view({1, 1, 3});
+  EXPECT_TRUE(torch::allclose(torch::softmax(net->forward(x), 1), torch::softmax(net->forward(shifted), 1), 1e-4, 1e-5));
+  // And a cloud reads the same whatever else is in the batch, in any order.
+  std::vector<CategoryProbabilities> alone = classifyPoints(net, {moved});
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(alone[0][k], p[1][k], 1e-5);
   EXPECT_THROW(classifyPoints(net, {{}}), std::invalid_argument);
 }
 
@@ -296,7 +301,9 @@ TEST(ShippedPointClassifier, NamesTheDemoObjectsFromTheirMaskedDepth) {
   ASSERT_EQ(net->config().classes(), 7);
   EXPECT_GE(objects - distractors, 30);  // 36 objects in the 8 demo frames
   EXPECT_GE(distractors, 6);
-  EXPECT_GE(10 * right, 9 * objects) << right << " of " << objects << " demo objects named right";
+  // 91% of validation clouds are named right; on 44 clouds one draw of the random subsets moves
+  // the count by a few, so the bound is 85% (a broken model or point path names about 1 in 7).
+  EXPECT_GE(100 * right, 85 * objects) << right << " of " << objects << " demo objects named right";
 }
 
 // In the pipeline, with the shipped models on a demo frame: a detection on a distractor (given

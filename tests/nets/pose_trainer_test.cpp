@@ -73,8 +73,9 @@ TEST(PoseTrainer, LowersItsLossInAFewSteps) {
   std::vector<ObjectPose> poses = estimatePoses(net, {q, q});
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_NEAR(poses[0].R.determinant(), 1.0, 1e-4);
-  // Deterministic for a seed: the same query twice in one call is resampled differently, but two
-  // calls with the same seed agree exactly.
+  // Deterministic for a seed: each object's draws come from its own points (cloudSeed), so the
+  // same query twice in one call agrees with itself, and two calls agree exactly.
+  EXPECT_TRUE(poses[0].R.isApprox(poses[1].R, 1e-5));
   std::vector<ObjectPose> again = estimatePoses(net, {q, q});
   EXPECT_TRUE(again[1].R.isApprox(poses[1].R, 1e-9));
   EXPECT_GT(poses[0].size.minCoeff(), 0);
