@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "app/cli/command.h"
+#include "app/cli/decoding_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/io/nocs_frame_reader.h"
@@ -162,9 +163,7 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--out", args->out, "BENCH.json");
   cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
-  cmd->add_option("--pose-subsets", args->poseSubsets, "random point subsets the pose regression reads per object, its estimates combined (1: one pass, faster and noisier)")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+  addPoseSubsetsOption(cmd, args->poseSubsets);
   cmd->add_flag("--end-to-end-only", args->endToEndOnly,
                "time only the end-to-end runs (no refinement, code inference or meshes)");
   cmd->add_option("--category-check", args->categoryCheck,

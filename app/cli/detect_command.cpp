@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/command.h"
+#include "app/cli/decoding_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/io/frame_warnings.h"
@@ -109,7 +110,7 @@ void runDetect(const DetectArgs& a) {
       throw InputError(png, "must be a .png file name (the picture is a PNG)");
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
-  if (a.weakScoreThreshold) model.config.weakScoreThreshold = *a.weakScoreThreshold;
+  applyWeakScore(model, a.weakScoreThreshold);
   RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
   for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
   requireDepthReadings(frame);
@@ -163,11 +164,8 @@ void registerDetect(CLI::App& app) {
   cmd->add_option("--field", args->fieldModel, "field model folder (codes, refinement, meshes)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
       ->capture_default_str();
-  cmd->add_option("--weak-score-threshold", args->weakScoreThreshold, "peaks from this score up to the detector's threshold count where no stronger peak of their category shares their foreground (default: the detector config's weakScoreThreshold; 0 = none)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--pose-subsets", args->poseSubsets, "random point subsets the pose regression reads per object, its estimates combined (1: one pass, faster and noisier)")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+  addWeakScoreOption(cmd, args->weakScoreThreshold);
+  addPoseSubsetsOption(cmd, args->poseSubsets);
   cmd->add_option("--point-classifier", args->pointClassifier,
                   "on or off: the point classifier's opinion on each detection's category from its masked depth, "
                   "before the pose (objects it renames keep the detector's in \"detected_category\")")

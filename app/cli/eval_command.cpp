@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "app/cli/command.h"
+#include "app/cli/decoding_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/category.h"
 #include "core/common/error.h"
@@ -55,7 +56,7 @@ struct EvalArgs {
 // The detector with the command's decoding overrides.
 nets::DetectorModel loadDetector(const EvalArgs& a, torch::Device device) {
   nets::DetectorModel model = nets::DetectorModel::load(a.detectorModel, device);
-  if (a.weakScoreThreshold) model.config.weakScoreThreshold = *a.weakScoreThreshold;
+  applyWeakScore(model, a.weakScoreThreshold);
   return model;
 }
 
@@ -224,9 +225,7 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--max-frames", args->maxFrames, "evaluate only the first N frames (0 = all)")->capture_default_str();
   cmd->add_option("--pose", args->poseModel, "pose model folder (stage pipeline)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
-  cmd->add_option("--pose-subsets", args->poseSubsets, "stage pipeline: " "random point subsets the pose regression reads per object, its estimates combined (1: one pass, faster and noisier)")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+  addPoseSubsetsOption(cmd, args->poseSubsets, "stage pipeline: ");
   cmd->add_option("--refine-steps", args->refineSteps, "stage pipeline: gradient steps of each IR alignment")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
@@ -249,8 +248,7 @@ void registerEval(CLI::App& app) {
                   "stage pipeline: rename a detection when the classifier gives another category at least this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--weak-score-threshold", args->weakScoreThreshold, "peaks from this score up to the detector's threshold count where no stronger peak of their category shares their foreground (default: the detector config's weakScoreThreshold; 0 = none)")
-      ->check(CLI::Range(0.0, 1.0));
+  addWeakScoreOption(cmd, args->weakScoreThreshold);
   cmd->add_option("--point-classifier-scores", args->pointClassifierScores,
                   "stage pipeline: on or off: multiply each object's score by the classifier's probability of its category")
       ->check(CLI::IsMember({"on", "off"}))

@@ -60,10 +60,11 @@ std::vector<Detection> decodeDetections(const DetectorOutput& out, const Detecto
   std::vector<cv::Point2d> centers;
   for (const auto& p : peaks) centers.emplace_back((p.x + 0.5) * sx - 0.5, (p.y + 0.5) * sy - 0.5);
   PeakStrength strength;
-  for (const auto& p : peaks) {
-    strength.weak.push_back(p.score < config.scoreThreshold);
-    strength.category.push_back(p.categoryIndex);
-  }
+  if (withWeak)
+    for (const auto& p : peaks) {
+      strength.weak.push_back(p.score < config.scoreThreshold);
+      strength.category.push_back(p.categoryIndex);
+    }
   cv::Mat labels = assignForegroundToPeaks(foreground, centers, 2 * cell, withWeak ? &strength : nullptr);
 
   auto codes = out.codes[0].to(torch::kCPU, torch::kFloat).contiguous();

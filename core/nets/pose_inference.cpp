@@ -68,14 +68,16 @@ std::vector<ObjectPose> estimatePoses(PoseNetwork& net, const std::vector<PoseQu
   std::vector<torch::Tensor> pts, g, v;
   std::vector<int64_t> cat;
   for (const PoseQuery& q : queries) {
+    torch::Tensor gq, vq;  // the same codes for each of the object's subsets
+    if (net->usesCodes()) {
+      gq = codeTensor(q.templateCode, net->templateCodeDim(), "template");
+      vq = codeTensor(q.deformCode, net->deformationCodeDim(), "deformation");
+    }
     for (int j = 0; j < subsets; ++j) {
       std::mt19937 rng(cloudSeed(seed + 104729u * static_cast<uint32_t>(j), q.points));
       pts.push_back(resamplePoints(q.points, net->config().points, rng));
       cat.push_back(categoryIndex(q.category));
-      if (net->usesCodes()) {
-        g.push_back(codeTensor(q.templateCode, net->templateCodeDim(), "template"));
-        v.push_back(codeTensor(q.deformCode, net->deformationCodeDim(), "deformation"));
-      }
+      if (gq.defined()) g.push_back(gq), v.push_back(vq);
     }
   }
   PoseOutput out = net->forward(torch::cat(pts).to(device), torch::tensor(cat, torch::kLong).to(device),
