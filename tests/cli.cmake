@@ -40,6 +40,8 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --heading-check perhaps --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(bench_category_check_unknown "--category-check" $<TARGET_FILE:dtf> bench --end-to-end-only
                 --frames ${PROJECT_SOURCE_DIR}/assets/demo --category-check sometimes --repeats 1 --threads 1)
+  dtf_bad_input(synth_instance_seed_negative "--instance-seed" $<TARGET_FILE:dtf> synth --out ${DTF_BAD}/synth
+                --split train --scenes 0 --instance-seed -5 --threads 1)
   dtf_bad_input(mesh_resolution_zero "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model
                 --category mug --res 0 --out ${DTF_BAD}/m.glb --threads 1)
   dtf_bad_input(mesh_resolution_huge "--res" $<TARGET_FILE:dtf> field mesh --model ${DTF_ASSETS}/field/model

@@ -82,3 +82,20 @@ if(TARGET dtf)
   set_tests_properties(cli.decoding_overrides_reach_the_reports PROPERTIES TIMEOUT 180
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "overrides-ok")
 endif()
+
+if(TARGET dtf)
+  # `dtf train detector --init`: a tiny detector trained on the clean demo frames, then trained
+  # further from its weights (training.json names them); the shipped detector's weights, which
+  # do not fit the tiny config's network, are refused with the file named.
+  set(DTF_FT ${CMAKE_CURRENT_BINARY_DIR}/detector-init)
+  add_test(NAME cli.train_detector_from_weights
+           COMMAND bash -c "set -e; rm -rf '${DTF_FT}'; mkdir -p '${DTF_FT}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_FT}/set/scenes/train'
+             '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --out '${DTF_FT}/first' --threads 1
+             '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --init '${DTF_FT}/first' --out '${DTF_FT}/second' --threads 1 > '${DTF_FT}/second.txt'
+             grep -q 'starting from the weights of' '${DTF_FT}/second.txt'
+             grep -q '\"init\": \".*first\"' '${DTF_FT}/second/training.json'
+             if '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --init '${PROJECT_SOURCE_DIR}/assets/detector' --out '${DTF_FT}/third' --threads 1 2> '${DTF_FT}/err.txt'; then exit 1; fi
+             grep -q 'detector/detector.pt' '${DTF_FT}/err.txt' && echo init-ok")
+  set_tests_properties(cli.train_detector_from_weights PROPERTIES TIMEOUT 180
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "init-ok")
+endif()

@@ -1,5 +1,5 @@
 // `dtf synth --out DIR --split train|val|test --scenes N --seed S [--style clean|real]
-// [--views K] [--per-category M]`: a data set in the NOCS layout (docs/ARCHITECTURE.md): the
+// [--views K] [--per-category M] [--instance-seed S2]`: a data set in the NOCS layout (docs/ARCHITECTURE.md): the
 // split's instances (train instances for train and val, the unseen test instances for test) and
 // N scene layouts seen from K viewpoints each, with a progress bar and the measured frames/s.
 // `dtf synth sheet --out PNG [--frames F] SCENEDIR...`: a contact sheet of the first F frames of
@@ -30,6 +30,9 @@ struct SynthArgs {
   int meshResolution = ShapeMeshOptions{}.resolution, sceneMeshResolution = ShapeMeshOptions{}.resolution;
   int sdfVolumeSamples = SdfSampleOptions{}.volumeSamples, sdfSurfaceSamples = SdfSampleOptions{}.surfaceSamples;
   std::uint64_t seed = 1;
+  // The instances' shapes have their own seed so that new layouts can be made of the instances a
+  // field was trained on (whose codes supervise the detector): -1 means the same as `seed`.
+  std::int64_t instanceSeed = -1;
 };
 
 void runSynth(const SynthArgs& a) {
@@ -39,6 +42,8 @@ void runSynth(const SynthArgs& a) {
   if (a.scenes < 0) throw InputError("--scenes", "must be >= 0");
   if (a.views < 1) throw InputError("--views", "must be >= 1");
   if (a.perCategory < 1) throw InputError("--per-category", "must be >= 1");
+  if (a.instanceSeed < -1) throw InputError("--instance-seed", "must be >= 0 (or -1: the --seed)");
+  const std::uint64_t instanceSeed = a.instanceSeed >= 0 ? static_cast<std::uint64_t>(a.instanceSeed) : a.seed;
   const Split instanceSplit = *split == Split::Test ? Split::Test : Split::Train;
 
   std::cout << "instances (" << splitName(instanceSplit) << ", " << a.perCategory << " per category)\n";
@@ -48,7 +53,7 @@ void runSynth(const SynthArgs& a) {
   instanceOptions.mesh.resolution = a.meshResolution;
   instanceOptions.samples.volumeSamples = a.sdfVolumeSamples;
   instanceOptions.samples.surfaceSamples = a.sdfSurfaceSamples;
-  const auto ids = writeInstanceSet(a.out, instanceSplit, InstanceCounts::same(a.perCategory), a.seed, instanceOptions,
+  const auto ids = writeInstanceSet(a.out, instanceSplit, InstanceCounts::same(a.perCategory), instanceSeed, instanceOptions,
                                     [&](int done, int, const std::string& name) { instanceBar.update(done, name); });
   instanceBar.finish();
   std::vector<ShapeInstance> instances;
@@ -120,6 +125,8 @@ void registerSynth(CLI::App& app) {
   synth->add_option("--scenes", a->scenes, "scene layouts");
   synth->add_option("--views", a->views, "camera viewpoints per layout");
   synth->add_option("--seed", a->seed, "seed of instances, layouts, views and noise");
+  synth->add_option("--instance-seed", a->instanceSeed,
+                    "seed of the instances' shapes when it differs from --seed (the field's training set: 1)");
   synth->add_option("--style", a->style, "sensor style: clean (CAMERA25-like) or real (REAL275-like)");
   synth->add_option("--per-category", a->perCategory, "instances per category");
   synth->add_option("--threads", a->threads, "worker threads for noise and PNG encoding (0: cores - 1)");

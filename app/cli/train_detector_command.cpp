@@ -1,7 +1,8 @@
 // `dtf train detector --data DIR --config FILE --out DIR [--field MODEL_DIR] [--split train]
-//  [--device cpu|cuda] [--threads N] [--resume] [--max-frames N]`: trains the RGB-D detector on
-// DIR/scenes/<split>, with its V map supervised by the field model's per-instance codes (no
-// --field: no code loss). OUT receives the model (detector_config.json, detector.pt), the
+//  [--device cpu|cuda] [--threads N] [--resume] [--max-frames N] [--init MODEL_DIR]`: trains the
+// RGB-D detector on DIR/scenes/<split>, with its V map supervised by the field model's
+// per-instance codes (no --field: no code loss). --init starts from a trained detector's weights
+// (fine-tuning on more frames, or on another data set) instead of random ones. OUT receives the model (detector_config.json, detector.pt), the
 // checkpoint (resumable with --resume), training_log.csv, loss_curve.png and training.json.
 #include <iomanip>
 #include <iostream>
@@ -19,7 +20,7 @@ namespace dtf::cli {
 namespace {
 
 struct TrainDetectorArgs {
-  std::string data, config, out, field, split = "train", device = "cpu";
+  std::string data, config, out, field, init, split = "train", device = "cpu";
   int threads = 0, maxFrames = 0;
   bool resume = false;
 };
@@ -46,6 +47,11 @@ void runTrainDetector(const TrainDetectorArgs& a) {
     std::cout << "warning: no object's model name is in " << a.field << "/manifest.json: the code loss is off\n";
 
   nets::DetectorModel model(config, device);
+  if (!a.init.empty()) {
+    // The weights must fit this config's network: the loader names the file and the tensor if not.
+    nets::loadDetectorWeights(model.net, std::filesystem::path(a.init) / "detector.pt", device);
+    std::cout << "starting from the weights of " << a.init << "\n";
+  }
   const int64_t params = nets::countParameters(*model.net);
   const int64_t flops = nets::measureDetectorFlops(model.net, config);
   std::cout << "detector: w=" << config.baseWidth << ", input " << config.inputWidth << "x" << config.inputHeight
@@ -82,7 +88,8 @@ void runTrainDetector(const TrainDetectorArgs& a) {
   }
   nets::writeLossCurvePng(out / "loss_curve.png", series, "detector training loss");
   nlohmann::json training = {{"data", a.data},         {"split", a.split},
-                             {"field", a.field},       {"frames", frames.size()},
+                             {"field", a.field},       {"init", a.init},
+                             {"frames", frames.size()},
                              {"objects", objects},     {"objects_with_code", withCode},
                              {"steps", report.steps},  {"resumed_from", report.resumedFrom},
                              {"seconds", report.seconds}, {"threads", torch::get_num_threads()},
@@ -104,6 +111,7 @@ void registerTrainDetector(CLI::App& app) {
   cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
   cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--max-frames", args->maxFrames, "use only the first N frames (0 = all)")->capture_default_str();
+  cmd->add_option("--init", args->init, "start from this trained detector folder's weights (fine-tuning)");
   cmd->add_flag("--resume", args->resume, "continue from OUT/detector_checkpoint.pt");
   cmd->callback([args] { runTrainDetector(*args); });
 }

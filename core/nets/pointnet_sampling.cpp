@@ -1,7 +1,9 @@
 #include "core/nets/pointnet_sampling.h"
 
+#include <ATen/Parallel.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -22,30 +24,35 @@ torch::Tensor farthestPointSample(const torch::Tensor& xyz, int64_t m) {
   if (m < 1 || m > N) throw std::invalid_argument("farthestPointSample: m must be in 1..N");
   torch::Tensor cpu = xyz.detach().to(torch::kCPU, torch::kFloat).contiguous();
   torch::Tensor out = torch::empty({B, m}, torch::kLong);
-  auto p = cpu.accessor<float, 3>();
-  auto o = out.accessor<int64_t, 2>();
-  std::vector<float> dist(N);
-  for (int64_t b = 0; b < B; ++b) {
-    std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::max());
-    int64_t last = 0;
-    o[b][0] = 0;
-    for (int64_t s = 1; s < m; ++s) {
-      const float lx = p[b][last][0], ly = p[b][last][1], lz = p[b][last][2];
-      int64_t best = 0;
-      float bestDist = -1.0f;
-      for (int64_t i = 0; i < N; ++i) {
-        const float dx = p[b][i][0] - lx, dy = p[b][i][1] - ly, dz = p[b][i][2] - lz;
-        const float d = dx * dx + dy * dy + dz * dz;
-        if (d < dist[i]) dist[i] = d;
-        if (dist[i] > bestDist) {
-          bestDist = dist[i];
-          best = i;
+  const float* points = cpu.data_ptr<float>();
+  int64_t* chosen = out.data_ptr<int64_t>();
+  // The clouds are independent: one per thread (plain loops, no tensor operations inside).
+  at::parallel_for(0, B, 1, [&](int64_t begin, int64_t end) {
+    std::vector<float> dist(N);
+    for (int64_t b = begin; b < end; ++b) {
+      const float* p = points + b * N * 3;
+      int64_t* o = chosen + b * m;
+      std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::max());
+      int64_t last = 0;
+      o[0] = 0;
+      for (int64_t s = 1; s < m; ++s) {
+        const float lx = p[3 * last], ly = p[3 * last + 1], lz = p[3 * last + 2];
+        int64_t best = 0;
+        float bestDist = -1.0f;
+        for (int64_t i = 0; i < N; ++i) {
+          const float dx = p[3 * i] - lx, dy = p[3 * i + 1] - ly, dz = p[3 * i + 2] - lz;
+          const float d = std::min(dist[i], dx * dx + dy * dy + dz * dz);
+          dist[i] = d;
+          if (d > bestDist) {
+            bestDist = d;
+            best = i;
+          }
         }
+        o[s] = best;
+        last = best;
       }
-      o[b][s] = best;
-      last = best;
     }
-  }
+  });
   return out.to(xyz.device());
 }
 
@@ -57,27 +64,32 @@ torch::Tensor ballQuery(const torch::Tensor& xyz, const torch::Tensor& centroids
   torch::Tensor pc = xyz.detach().to(torch::kCPU, torch::kFloat).contiguous();
   torch::Tensor cc = centroids.detach().to(torch::kCPU, torch::kFloat).contiguous();
   torch::Tensor out = torch::empty({B, M, k}, torch::kLong);
-  auto p = pc.accessor<float, 3>();
-  auto c = cc.accessor<float, 3>();
-  auto o = out.accessor<int64_t, 3>();
+  const float* points = pc.data_ptr<float>();
+  const float* centres = cc.data_ptr<float>();
+  int64_t* found = out.data_ptr<int64_t>();
   const float r2 = static_cast<float>(radius * radius);
-  for (int64_t b = 0; b < B; ++b) {
-    for (int64_t j = 0; j < M; ++j) {
-      int64_t found = 0, nearest = 0;
-      float nearestDist = std::numeric_limits<float>::max();
-      for (int64_t i = 0; i < N && found < k; ++i) {
-        const float dx = p[b][i][0] - c[b][j][0], dy = p[b][i][1] - c[b][j][1], dz = p[b][i][2] - c[b][j][2];
-        const float d = dx * dx + dy * dy + dz * dz;
-        if (d < nearestDist) {
-          nearestDist = d;
-          nearest = i;
+  at::parallel_for(0, B, 1, [&](int64_t begin, int64_t end) {
+    for (int64_t b = begin; b < end; ++b) {
+      const float* p = points + b * N * 3;
+      for (int64_t j = 0; j < M; ++j) {
+        const float* c = centres + (b * M + j) * 3;
+        int64_t* o = found + (b * M + j) * k;
+        int64_t count = 0, nearest = 0;
+        float nearestDist = std::numeric_limits<float>::max();
+        for (int64_t i = 0; i < N && count < k; ++i) {
+          const float dx = p[3 * i] - c[0], dy = p[3 * i + 1] - c[1], dz = p[3 * i + 2] - c[2];
+          const float d = dx * dx + dy * dy + dz * dz;
+          if (d < nearestDist) {
+            nearestDist = d;
+            nearest = i;
+          }
+          if (d <= r2) o[count++] = i;
         }
-        if (d <= r2) o[b][j][found++] = i;
+        const int64_t fill = count > 0 ? o[0] : nearest;
+        for (int64_t s = count; s < k; ++s) o[s] = fill;
       }
-      const int64_t fill = found > 0 ? o[b][j][0] : nearest;
-      for (int64_t s = found; s < k; ++s) o[b][j][s] = fill;
     }
-  }
+  });
   return out.to(xyz.device());
 }
 

@@ -1,5 +1,7 @@
 #include "core/nets/pointnet_set_abstraction.h"
 
+
+#include "core/nets/pointnet_folded_mlp.h"
 #include "core/nets/pointnet_sampling.h"
 
 namespace dtf::nets {
@@ -17,7 +19,47 @@ SetAbstractionImpl::SetAbstractionImpl(const SetAbstractionOptions& options) : o
   register_module("mlp", mlp_);
 }
 
+namespace {
+// rows B x N x C, index B x M x k into N -> B x M x k x C, as one index_select on the flattened rows.
+torch::Tensor gatherRows(const torch::Tensor& rows, const torch::Tensor& index) {
+  const int64_t B = rows.size(0), N = rows.size(1), C = rows.size(2);
+  torch::Tensor offsets = torch::arange(B, index.options()).mul_(N).reshape({B, 1, 1});
+  std::vector<int64_t> shape = index.sizes().vec();
+  shape.push_back(C);
+  return rows.reshape({B * N, C}).index_select(0, (index + offsets).reshape({-1})).reshape(shape);
+}
+}  // namespace
+
+SetAbstractionOutput SetAbstractionImpl::forwardFolded(const torch::Tensor& xyz, const torch::Tensor& features) {
+  const std::vector<FoldedLayer> layers = foldConvBatchNorm(mlp_);
+  const int64_t B = xyz.size(0), N = xyz.size(1);
+  const FoldedLayer& first = layers[0];
+  const int64_t out1 = first.bias.size(0);
+  // The first layer is linear in [coordinates, features]. With relative coordinates,
+  // W (p - c) + V f = (W p + V f) - W c, so it runs once on the N points instead of on every
+  // member of every group, and the groups gather its output.
+  torch::Tensor wXyz = first.weightT.slice(0, 0, 3);
+  torch::Tensor pointTerm = torch::mm(xyz.reshape({B * N, 3}), wXyz);
+  if (features.defined())
+    pointTerm.addmm_(features.reshape({B * N, features.size(2)}), first.weightT.slice(0, 3));
+  pointTerm = pointTerm.reshape({B, N, out1});
+  const int64_t outC = options_.widths.back();
+  if (options_.centroids == 0) {
+    torch::Tensor h = (pointTerm + first.bias).clamp_min_(0).reshape({B * N, out1});
+    h = runFoldedLayers(h, layers, 1).reshape({B, N, outC});
+    return {torch::zeros({B, 1, 3}, xyz.options()), h.amax(1, true)};
+  }
+  torch::Tensor centres = gatherPoints(xyz, farthestPointSample(xyz, options_.centroids));
+  torch::Tensor nbr = ballQuery(xyz, centres, options_.radius, options_.neighbours);
+  const int64_t M = centres.size(1), k = nbr.size(2);
+  torch::Tensor centreTerm = torch::mm(centres.reshape({B * M, 3}), wXyz).sub_(first.bias).reshape({B, M, 1, out1});
+  torch::Tensor h = gatherRows(pointTerm, nbr).sub_(centreTerm).clamp_min_(0).reshape({B * M * k, out1});
+  h = runFoldedLayers(h, layers, 1).reshape({B, M, k, outC});
+  return {centres, h.amax(2)};
+}
+
 SetAbstractionOutput SetAbstractionImpl::forward(const torch::Tensor& xyz, const torch::Tensor& features) {
+  if (!is_training() && foldedInference_) return forwardFolded(xyz, features);
   const int64_t B = xyz.size(0);
   torch::Tensor grouped;  // B x M x k x (3 + C)
   torch::Tensor centres;

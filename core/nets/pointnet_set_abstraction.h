@@ -26,11 +26,18 @@ class SetAbstractionImpl : public torch::nn::Module {
  public:
   explicit SetAbstractionImpl(const SetAbstractionOptions& options);
   // xyz B x N x 3, features B x N x C_in or undefined when inChannels == 0.
+  // In eval mode this runs the folded inference form (pointnet_folded_mlp.h) unless
+  // setFoldedInference(false) asks for the modules as they are; both give the same numbers
+  // to float rounding.
   SetAbstractionOutput forward(const torch::Tensor& xyz, const torch::Tensor& features);
   int64_t outChannels() const { return options_.widths.back(); }
+  void setFoldedInference(bool on) { foldedInference_ = on; }
 
  private:
+  SetAbstractionOutput forwardFolded(const torch::Tensor& xyz, const torch::Tensor& features);
+
   SetAbstractionOptions options_;
+  bool foldedInference_ = true;
   torch::nn::Sequential mlp_{nullptr};
 };
 TORCH_MODULE(SetAbstraction);
