@@ -32,6 +32,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake OPTIONAL)
 # Benchmarks: programs that print timings, not tests (timings are not asserted anywhere).
 add_executable(dtf_bench_marching_cubes ${CMAKE_CURRENT_SOURCE_DIR}/bench/marching_cubes_bench.cpp)
 target_link_libraries(dtf_bench_marching_cubes PRIVATE dtf_core)
+add_executable(dtf_bench_pointnet ${CMAKE_CURRENT_SOURCE_DIR}/bench/pointnet_bench.cpp)
+target_link_libraries(dtf_bench_pointnet PRIVATE dtf_nets dtf_core)
+target_compile_definitions(dtf_bench_pointnet PRIVATE DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # libFuzzer targets of the file readers (scripts/fuzz.sh): clang only, with -DDTF_FUZZ=ON.
 if(DTF_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
