@@ -1,8 +1,8 @@
 // The inference form of a set abstraction's shared MLP. In eval mode each 1x1 convolution and
 // the batch norm after it are one affine map, so the layer becomes a single matrix product on
 // channel-last rows (y = relu(x W^T + b)), with no layout permutes and no separate batch-norm
-// pass. On the pose network that is about three times faster than the Conv2d path
-// (tests/bench/pointnet_bench.cpp); the training path keeps the modules as they are.
+// pass. On the pose network that is about 1.3 times faster than the Conv2d path on two threads
+// and 1.7 times on one (tests/bench/pointnet_bench.cpp); training keeps the modules as they are.
 #pragma once
 #include <torch/torch.h>
 

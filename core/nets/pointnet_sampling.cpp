@@ -94,12 +94,14 @@ torch::Tensor ballQuery(const torch::Tensor& xyz, const torch::Tensor& centroids
 }
 
 torch::Tensor gatherPoints(const torch::Tensor& points, const torch::Tensor& index) {
-  const int64_t B = points.size(0), C = points.size(2);
+  // One index_select on the flattened rows, which copies whole rows, rather than gather() with
+  // an index expanded to every channel.
+  const int64_t B = points.size(0), N = points.size(1), C = points.size(2);
   std::vector<int64_t> shape = index.sizes().vec();
-  torch::Tensor flat = index.reshape({B, -1});
-  torch::Tensor gathered = points.gather(1, flat.unsqueeze(-1).expand({B, flat.size(1), C}));
   shape.push_back(C);
-  return gathered.reshape(shape);
+  torch::Tensor offsets = torch::arange(B, index.options()).mul_(N).reshape({B, 1});
+  torch::Tensor rows = (index.reshape({B, -1}) + offsets).reshape({-1});
+  return points.reshape({B * N, C}).index_select(0, rows).reshape(shape);
 }
 
 }  // namespace dtf::nets

@@ -19,18 +19,9 @@ SetAbstractionImpl::SetAbstractionImpl(const SetAbstractionOptions& options) : o
   register_module("mlp", mlp_);
 }
 
-namespace {
-// rows B x N x C, index B x M x k into N -> B x M x k x C, as one index_select on the flattened rows.
-torch::Tensor gatherRows(const torch::Tensor& rows, const torch::Tensor& index) {
-  const int64_t B = rows.size(0), N = rows.size(1), C = rows.size(2);
-  torch::Tensor offsets = torch::arange(B, index.options()).mul_(N).reshape({B, 1, 1});
-  std::vector<int64_t> shape = index.sizes().vec();
-  shape.push_back(C);
-  return rows.reshape({B * N, C}).index_select(0, (index + offsets).reshape({-1})).reshape(shape);
-}
-}  // namespace
-
 SetAbstractionOutput SetAbstractionImpl::forwardFolded(const torch::Tensor& xyz, const torch::Tensor& features) {
+  // Folded on every call (a few small tensors, once per batch): a cached fold would go stale
+  // when the weights or running statistics change.
   const std::vector<FoldedLayer> layers = foldConvBatchNorm(mlp_);
   const int64_t B = xyz.size(0), N = xyz.size(1);
   const FoldedLayer& first = layers[0];
@@ -53,7 +44,7 @@ SetAbstractionOutput SetAbstractionImpl::forwardFolded(const torch::Tensor& xyz,
   torch::Tensor nbr = ballQuery(xyz, centres, options_.radius, options_.neighbours);
   const int64_t M = centres.size(1), k = nbr.size(2);
   torch::Tensor centreTerm = torch::mm(centres.reshape({B * M, 3}), wXyz).sub_(first.bias).reshape({B, M, 1, out1});
-  torch::Tensor h = gatherRows(pointTerm, nbr).sub_(centreTerm).clamp_min_(0).reshape({B * M * k, out1});
+  torch::Tensor h = gatherPoints(pointTerm, nbr).sub_(centreTerm).clamp_min_(0).reshape({B * M * k, out1});
   h = runFoldedLayers(h, layers, 1).reshape({B, M, k, outC});
   return {centres, h.amax(2)};
 }
