@@ -71,12 +71,12 @@ endif()
 
 if(TARGET dtf)
   # The decoding overrides of `dtf eval` and `dtf detect` (--weak-score-threshold,
-  # --pose-subsets) reach the run and its report, on the clean demo frames as a test split.
+  # --pose-subsets, --detector-mirror, --mug-heading) reach the run and its report, on the clean demo frames as a test split.
   set(DTF_OVR ${CMAKE_CURRENT_BINARY_DIR}/decoding-overrides)
   add_test(NAME cli.decoding_overrides_reach_the_reports
            COMMAND bash -c "set -e; rm -rf '${DTF_OVR}'; mkdir -p '${DTF_OVR}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_OVR}/set/scenes/test'
-             '$<TARGET_FILE:dtf>' eval --data '${DTF_OVR}/set' --stage pipeline --no-chamfer --max-frames 1 --weak-score-threshold 0 --pose-subsets 2 --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --out '${DTF_OVR}/e.json' --threads 1
-             grep -q '\"weak_score_threshold\": 0.0' '${DTF_OVR}/e.json' && grep -q '\"pose_subsets\": 2' '${DTF_OVR}/e.json'
+             '$<TARGET_FILE:dtf>' eval --data '${DTF_OVR}/set' --stage pipeline --no-chamfer --max-frames 1 --weak-score-threshold 0 --pose-subsets 2 --detector-mirror on --mug-heading on --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --out '${DTF_OVR}/e.json' --threads 1
+             grep -q '\"weak_score_threshold\": 0.0' '${DTF_OVR}/e.json' && grep -q '\"pose_subsets\": 2' '${DTF_OVR}/e.json' && grep -q '\"detector_mirror\": true' '${DTF_OVR}/e.json' && grep -q '\"mug_heading\": true' '${DTF_OVR}/e.json'
              '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --model '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --weak-score-threshold 0.1 --pose-subsets 3 --out '${DTF_OVR}/r.json' --threads 1
              grep -q '\"pose_subsets\": 3' '${DTF_OVR}/r.json' && echo overrides-ok")
   set_tests_properties(cli.decoding_overrides_reach_the_reports PROPERTIES TIMEOUT 180

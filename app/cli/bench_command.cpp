@@ -33,6 +33,8 @@ struct BenchArgs {
               device = "cpu";
   int repeats = 5, refine = 2, threads = 0;
   int poseSubsets = nets::PipelineOptions{}.poseSubsets;
+  std::string detectorMirror = "auto";
+  std::string mugHeading = "auto";
   std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
   std::string headingCheck = "auto";   // the same
   std::string pointClassifier = "on", classifier = "assets/classifier";
@@ -69,6 +71,8 @@ void runBench(const BenchArgs& a) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
+  // The end-to-end runs, which the table reports, do not refine: auto is off for them.
+  applyDetectorMirror(detector, a.detectorMirror, 0);
   nets::PoseNetwork pose = nets::loadPoseModel(a.pose, device);
   nets::FieldModel field = nets::loadFieldModel(a.field, device);
   std::vector<std::string> prefixes = framesToBenchmark(a.frames);
@@ -81,7 +85,8 @@ void runBench(const BenchArgs& a) {
   plain.categoryCheck.enabled = categoryCheck;
   if (plain.categoryCheck.enabled) plain.categoryCheck.shapes = nets::categoryShapeSet(field);
   plain.headingCheck.enabled = headingCheck;
-  if (plain.headingCheck.enabled) plain.headingCheck.weights = nets::plainFieldWeights(field);
+  plain.headingCheck.localEnabled = nets::mugHeadingEnabled(a.mugHeading, 0);
+  if (plain.headingCheck.enabled || plain.headingCheck.localEnabled) plain.headingCheck.weights = nets::plainFieldWeights(field);
   nets::PipelineOptions full;
   full.refineIterations = a.refine;
   full.poseSubsets = a.poseSubsets;
@@ -129,8 +134,10 @@ void runBench(const BenchArgs& a) {
                       {"point_classifier", plain.pointCategory.classifier != nullptr},
                       {"category_check", plain.categoryCheck.enabled},
                       {"heading_check", plain.headingCheck.enabled},
+                      {"mug_heading", plain.headingCheck.localEnabled},
                       {"threads", torch::get_num_threads()},
                       {"pose_subsets", a.poseSubsets},
+                      {"detector_mirror", a.detectorMirror == "on"},
                       {"device", a.device},
                       {"resolution", {width, height}},
                       {"detector_input", {detector.config.inputWidth, detector.config.inputHeight}},
@@ -145,7 +152,7 @@ void runBench(const BenchArgs& a) {
   std::cout << ", pose " << median(posePerObject) << " ms/object (" << a.poseSubsets << " point subset"
             << (a.poseSubsets == 1 ? "" : "s") << ")";
   if (plain.categoryCheck.enabled) std::cout << ", category check " << median(check) << " ms/frame";
-  if (plain.headingCheck.enabled) std::cout << ", heading check " << median(heading) << " ms/frame";
+  if (plain.headingCheck.enabled || plain.headingCheck.localEnabled) std::cout << ", heading check " << median(heading) << " ms/frame";
   std::cout << "\n";
   if (!a.endToEndOnly)
     std::cout << "  optional: refinement (" << a.refine << " it.) " << median(refine) << " ms/object, code inference "
@@ -164,6 +171,8 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
   addPoseSubsetsOption(cmd, args->poseSubsets);
+  addDetectorMirrorOption(cmd, args->detectorMirror);
+  addMugHeadingOption(cmd, args->mugHeading);
   cmd->add_flag("--end-to-end-only", args->endToEndOnly,
                "time only the end-to-end runs (no refinement, code inference or meshes)");
   cmd->add_option("--category-check", args->categoryCheck,

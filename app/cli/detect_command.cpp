@@ -43,6 +43,8 @@ struct DetectArgs {
   int refine = 0;
   int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   std::optional<double> weakScoreThreshold;  // overrides the detector config's
+  std::string detectorMirror = "auto";
+  std::string mugHeading = "auto";
   bool noPose = false;
   std::string categoryCheck = "auto", headingCheck = "auto";
   std::string pointClassifier = "on", classifierModel = "assets/classifier";
@@ -78,6 +80,7 @@ class OwnedPoseStage : public nets::DetectionStage {
     o.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifierModel);
     o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pointCategory.classifier != nullptr);
     o.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
+    o.headingCheck.localEnabled = nets::mugHeadingEnabled(a.mugHeading, a.refine);
     return o;
   }
   nets::PoseNetwork pose_;
@@ -111,6 +114,7 @@ void runDetect(const DetectArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
   applyWeakScore(model, a.weakScoreThreshold);
+  applyDetectorMirror(model, a.detectorMirror, a.refine);
   RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
   for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
   requireDepthReadings(frame);
@@ -165,6 +169,8 @@ void registerDetect(CLI::App& app) {
   cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
       ->capture_default_str();
   addWeakScoreOption(cmd, args->weakScoreThreshold);
+  addDetectorMirrorOption(cmd, args->detectorMirror);
+  addMugHeadingOption(cmd, args->mugHeading);
   addPoseSubsetsOption(cmd, args->poseSubsets);
   cmd->add_option("--point-classifier", args->pointClassifier,
                   "on or off: the point classifier's opinion on each detection's category from its masked depth, "

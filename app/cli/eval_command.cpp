@@ -51,12 +51,15 @@ struct EvalArgs {
   field::HeadingSearchOptions heading;
   std::string objectsDir;  // stage pipeline: where gt.json and pred.json go
   std::optional<double> weakScoreThreshold;  // overrides the detector config's
+  std::string detectorMirror = "auto";
+  std::string mugHeading = "auto";
 };
 
 // The detector with the command's decoding overrides.
 nets::DetectorModel loadDetector(const EvalArgs& a, torch::Device device) {
   nets::DetectorModel model = nets::DetectorModel::load(a.detectorModel, device);
   applyWeakScore(model, a.weakScoreThreshold);
+  applyDetectorMirror(model, a.detectorMirror, a.refine);
   return model;
 }
 
@@ -83,6 +86,7 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
   j["split"] = a.split;
   j["model"] = a.detectorModel;
   j["weak_score_threshold"] = model.config.weakScoreThreshold;
+  j["detector_mirror"] = model.mirrorAverage;
   j["field"] = a.field;
   j["threads"] = torch::get_num_threads();
   j["device"] = a.device;
@@ -128,7 +132,8 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   if (o.pipeline.categoryCheck.enabled) o.pipeline.categoryCheck.shapes = nets::categoryShapeSet(field);
   o.pipeline.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
   o.pipeline.headingCheck.search = a.heading;
-  if (o.pipeline.headingCheck.enabled)
+  o.pipeline.headingCheck.localEnabled = nets::mugHeadingEnabled(a.mugHeading, a.refine);
+  if (o.pipeline.headingCheck.enabled || o.pipeline.headingCheck.localEnabled)
     o.pipeline.headingCheck.weights =
         o.pipeline.categoryCheck.shapes ? o.pipeline.categoryCheck.shapes->weights() : nets::plainFieldWeights(field);
   o.chamfer = !a.noChamfer;
@@ -169,6 +174,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["category_check"] = {{"enabled", o.pipeline.categoryCheck.enabled},
                          {"switch_ratio", o.pipeline.categoryCheck.switchRatio},
                          {"min_heatmap_score", o.pipeline.categoryCheck.minHeatmapScore}};
+  j["mug_heading"] = o.pipeline.headingCheck.localEnabled;
   j["heading_check"] = {{"enabled", o.pipeline.headingCheck.enabled},
                         {"switch_ratio", a.heading.switchRatio},
                         {"coarse_headings", a.heading.coarseHeadings},
@@ -180,6 +186,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["field"] = fieldDir;
   j["detector"] = a.masks == "detector" ? a.detectorModel : "";
   if (detector) j["weak_score_threshold"] = detector->config.weakScoreThreshold;
+  if (detector) j["detector_mirror"] = detector->mirrorAverage;
   j["threads"] = torch::get_num_threads();
   j["device"] = a.device;
   return j;
@@ -249,6 +256,8 @@ void registerEval(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   addWeakScoreOption(cmd, args->weakScoreThreshold);
+  addDetectorMirrorOption(cmd, args->detectorMirror);
+  addMugHeadingOption(cmd, args->mugHeading, "stage pipeline: ");
   cmd->add_option("--point-classifier-scores", args->pointClassifierScores,
                   "stage pipeline: on or off: multiply each object's score by the classifier's probability of its category")
       ->check(CLI::IsMember({"on", "off"}))

@@ -99,7 +99,10 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
     if (options.categoryCheck.enabled && !categoryShapes_) categoryShapes_ = nets::categoryShapeSet(models_->field);
     options.categoryCheck.shapes = categoryShapes_;
     options.headingCheck.enabled = nets::headingCheckEnabled("auto", refineIterations);
-    if (options.headingCheck.enabled)
+    options.headingCheck.localEnabled = nets::mugHeadingEnabled("auto", refineIterations);
+    // As `--detector-mirror auto`: the second detector pass only where refinement dwarfs it.
+    models_->detector.mirrorAverage = refineIterations > 0;
+    if (options.headingCheck.enabled || options.headingCheck.localEnabled)
       options.headingCheck.weights = categoryShapes_ ? categoryShapes_->weights() : nets::plainFieldWeights(models_->field);
     // Boxes first: the viewer meshes the objects itself afterwards, one per frame, with the
     // libtorch-free evaluator (shape_actions.h), so the boxes are on screen without waiting.

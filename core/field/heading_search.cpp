@@ -105,15 +105,21 @@ HeadingSearchResult searchHeading(const FieldEvaluator& shape, const std::vector
     canonical.push_back((Rt * (points[i].cast<double>() - pose.t) / s).cast<float>());
   HeadingScorer scorer(shape, std::move(canonical), o);
 
-  // Coarse headings all round; the first is the pose stage's own.
+  // Coarse headings all round, or over the span around the pose stage's heading (0, +step,
+  // -step, +2 step, ...); the first is the pose stage's own.
+  const bool local = o.coarseSpanDeg < 360;
+  const double coarseStep = (local ? o.coarseSpanDeg * kPi / 180 : 2 * kPi) / o.coarseHeadings;
   std::vector<HeadingFit> fits;
-  for (int k = 0; k < o.coarseHeadings; ++k) fits.push_back(scorer.fit(2 * kPi * k / o.coarseHeadings, Eigen::Vector3f::Zero()));
+  for (int k = 0; k < o.coarseHeadings; ++k) {
+    const double heading = local ? coarseStep * ((k + 1) / 2) * (k % 2 ? 1 : -1) : 2 * kPi * k / o.coarseHeadings;
+    fits.push_back(scorer.fit(heading, Eigen::Vector3f::Zero()));
+  }
   const float startResidual = fits[0].residual;
   std::sort(fits.begin(), fits.end(), [](const HeadingFit& a, const HeadingFit& b) { return a.residual < b.residual; });
   // Finer turns around the best two (two, because the coarse step can straddle the true heading
   // and leave its neighbour second).
   fits.resize(std::min<size_t>(2, fits.size()));
-  double step = 2 * kPi / o.coarseHeadings;
+  double step = coarseStep;
   for (int round = 0; round < o.fineRounds; ++round) {
     step /= 2;
     for (HeadingFit& best : fits)

@@ -24,6 +24,9 @@ namespace dtf::field {
 
 struct HeadingSearchOptions {
   int coarseHeadings = 12;    // headings tried all round (30 degrees apart)
+  // Below 360: a local search, the coarse headings spread over this span centred on the pose
+  // stage's heading (coarseSpanDeg / coarseHeadings apart) instead of all round.
+  double coarseSpanDeg = 360;
   int fineRounds = 3;         // then +-half the step around the best two, this many times (15, 7.5, 3.75)
   size_t points = 256;        // observed points scored (every k-th)
   int translationSteps = 2;   // Gauss-Newton steps of the shape's position at each heading

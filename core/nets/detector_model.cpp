@@ -17,6 +17,18 @@ const char* kWeightsName = "detector.pt";
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
+// Batch item 0 of a two-frame output whose item 1 read the mirrored frame: logits averaged with
+// item 1 flipped back; codes of item 0 only (see DetectorModel::mirrorAverage).
+DetectorOutput averageWithMirror(const DetectorOutput& both) {
+  auto mean = [](const torch::Tensor& t) { return ((t[0] + t[1].flip({2})) * 0.5).unsqueeze(0); };
+  DetectorOutput out;
+  out.heatmapLogits = mean(both.heatmapLogits);
+  out.segGlobalLogits = mean(both.segGlobalLogits);
+  out.segLocalLogits = mean(both.segLocalLogits);
+  out.codes = both.codes.narrow(0, 0, 1);
+  return out;
+}
+
 }  // namespace
 
 std::vector<Detection> decodeDetections(const DetectorOutput& out, const DetectorConfig& config, cv::Size fullSize,
@@ -133,8 +145,13 @@ std::vector<Detection> DetectorModel::detect(const cv::Mat& colorBgr, const cv::
   cv::Mat color, depth;
   cv::resize(colorBgr, color, input, 0, 0, cv::INTER_AREA);
   cv::resize(depthMm, depth, input, 0, 0, cv::INTER_NEAREST);
-  DetectorOutput out = net->forward(colorInput(color).unsqueeze(0).to(device),
-                                    depthInput(depth, config).unsqueeze(0).to(device));
+  torch::Tensor colorBatch = colorInput(color).unsqueeze(0), depthBatch = depthInput(depth, config).unsqueeze(0);
+  if (mirrorAverage) {
+    colorBatch = torch::cat({colorBatch, colorBatch.flip({3})});
+    depthBatch = torch::cat({depthBatch, depthBatch.flip({3})});
+  }
+  DetectorOutput out = net->forward(colorBatch.to(device), depthBatch.to(device));
+  if (mirrorAverage) out = averageWithMirror(out);
   if (device.is_cuda()) torch::cuda::synchronize();
   if (timing) timing->networkMs = msSince(t0);
   auto t1 = std::chrono::steady_clock::now();

@@ -56,6 +56,11 @@ class DetectorModel {
   std::vector<Detection> detect(const RgbdFrame& frame, DetectionTiming* timing = nullptr);
 
   DetectorConfig config;
+  // Test-time mirror averaging: the network also reads the frame mirrored left to right, and the
+  // heatmap and mask logits are the means of the two passes (the mirrored pass flipped back), so
+  // an object one view barely shows can still make a peak. Codes come from the unmirrored pass
+  // alone: a mirrored camera or laptop is another shape. Costs a second network pass.
+  bool mirrorAverage = false;
   DetectorNet net{nullptr};
   torch::Device device;
 };

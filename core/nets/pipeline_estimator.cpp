@@ -133,7 +133,7 @@ PipelineResult estimateObjects(PoseNetwork& pose, FieldModel& field, const RgbdF
     }
     res.timing.categoryMs = msSince(t);
   }
-  if (o.headingCheck.enabled) {
+  if (o.headingCheck.enabled || o.headingCheck.localEnabled) {
     t = Clock::now();
     checkHeadings(field, queries, poses, o.headingCheck);
     res.timing.headingMs = msSince(t);

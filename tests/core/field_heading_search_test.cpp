@@ -102,3 +102,31 @@ TEST(HeadingSearch, TooFewPointsLeaveThePose) {
   EXPECT_TRUE(r.pose.R.isApprox(p.R));
   EXPECT_TRUE(r.pose.t.isApprox(p.t));
 }
+
+// The local search (coarseSpanDeg < 360) corrects a small heading error and never turns further
+// than its span and fine turns reach, however wrong the start.
+TEST(HeadingSearch, ALocalSearchCorrectsASmallErrorAndStaysNearItsStart) {
+  const auto w = shippedWeights();
+  const FieldEvaluator shape(*w, instanceShape(*w, w->instancesOf(Category::Mug).at(1)));
+  const ObjectPose truth = truePose();
+  const std::vector<Eigen::Vector3f> points = visibleSurface(shape, truth);
+  HeadingSearchOptions o;
+  o.coarseHeadings = 5;
+  o.coarseSpanDeg = 40;  // 0, +-8, +-16 degrees
+  o.fineRounds = 2;      // then 4 and 2
+  o.switchRatio = 0.95f;
+  const double reach = 16 + 4 + 2 + 0.5;
+  for (double turn : {-12.0, 9.0}) {
+    ObjectPose wrong = truth;
+    wrong.R = truth.R * rotationAboutY(turn * kPi / 180);
+    const HeadingSearchResult r = searchHeading(shape, points, wrong, o);
+    EXPECT_TRUE(r.changed) << turn;
+    EXPECT_LT(headingErrorDegrees(r.pose, truth), 4.0) << turn;
+    EXPECT_LE(headingErrorDegrees(r.pose, wrong), reach) << turn;
+  }
+  ObjectPose far = truth;
+  far.R = truth.R * rotationAboutY(120 * kPi / 180);
+  const HeadingSearchResult r = searchHeading(shape, points, far, o);
+  EXPECT_LE(headingErrorDegrees(r.pose, far), reach);
+  EXPECT_GT(headingErrorDegrees(r.pose, truth), 90.0);
+}

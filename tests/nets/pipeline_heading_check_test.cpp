@@ -1,6 +1,7 @@
 // The pipeline's heading check on the shipped field: a camera seen at a wrongly turned pose is
-// turned back, a mug (not a searched category) and a bottle (symmetric) are left alone, and the
-// modes follow the category check's rule.
+// turned back, a mug (not in the all-round search) and a bottle (symmetric) are left alone; the
+// local check turns a slightly wrong mug back and nothing else; the modes follow the category
+// check's rule.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -35,6 +36,22 @@ PoseQuery surfaceQuery(FieldModel& field, const std::string& instance, const Obj
   return q;
 }
 
+FieldModel shippedField() {
+  const auto dir = std::filesystem::path(DTF_SOURCE_DIR) / "assets/field/model";
+  EXPECT_TRUE(std::filesystem::exists(dir / "manifest.json"));
+  return loadFieldModel(dir);
+}
+
+// Seen from above and in front, turned a little about its up axis.
+ObjectPose tiltedPose() {
+  ObjectPose p;
+  p.R = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+        Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  p.t = Eigen::Vector3d(0.02, 0.03, 0.75);
+  p.size = Eigen::Vector3d(0.12, 0.08, 0.07);
+  return p;
+}
+
 double angleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return std::acos(std::clamp(((a.transpose() * b).trace() - 1) / 2, -1.0, 1.0)) * 180 / 3.14159265358979323846;
 }
@@ -46,18 +63,15 @@ TEST(HeadingCheck, AutoRunsItOnlyWithRefinementAndOtherModesAreRejected) {
   EXPECT_TRUE(headingCheckEnabled("on", 0));
   EXPECT_FALSE(headingCheckEnabled("off", 3));
   EXPECT_THROW(headingCheckEnabled("perhaps", 0), InputError);
+  EXPECT_FALSE(mugHeadingEnabled("auto", 0));
+  EXPECT_TRUE(mugHeadingEnabled("auto", 2));
+  EXPECT_THROW(mugHeadingEnabled("yes", 0), InputError);
 }
 
 TEST(HeadingCheckShippedField, TurnsACameraBackAndLeavesOtherCategories) {
-  const auto dir = std::filesystem::path(DTF_SOURCE_DIR) / "assets/field/model";
-  ASSERT_TRUE(std::filesystem::exists(dir / "manifest.json"));
   torch::set_num_threads(1);
-  FieldModel field = loadFieldModel(dir);
-  ObjectPose truth;
-  truth.R = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-            Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  truth.t = Eigen::Vector3d(0.02, 0.03, 0.75);
-  truth.size = Eigen::Vector3d(0.12, 0.08, 0.07);
+  FieldModel field = shippedField();
+  const ObjectPose truth = tiltedPose();
   const std::vector<PoseQuery> queries{surfaceQuery(field, "camera_0002", truth), surfaceQuery(field, "mug_0002", truth),
                                        surfaceQuery(field, "bottle_0002", truth)};
   ObjectPose turned = truth;
@@ -77,4 +91,22 @@ TEST(HeadingCheckShippedField, TurnsACameraBackAndLeavesOtherCategories) {
   std::vector<ObjectPose> untouched(3, turned);
   EXPECT_EQ(checkHeadings(field, queries, untouched, o), 0);
   EXPECT_TRUE(untouched[0].R.isApprox(turned.R));
+}
+
+TEST(HeadingCheckShippedField, TheLocalCheckTurnsASlightlyWrongMugBackAndNothingElse) {
+  torch::set_num_threads(1);
+  FieldModel field = shippedField();
+  const ObjectPose truth = tiltedPose();
+  const std::vector<PoseQuery> queries{surfaceQuery(field, "mug_0002", truth), surfaceQuery(field, "camera_0002", truth)};
+  ObjectPose turned = truth;
+  turned.R = truth.R * rotationAboutY(12 * 3.14159265358979323846 / 180);
+  std::vector<ObjectPose> poses(2, turned);
+
+  HeadingCheckOptions o;
+  o.localEnabled = true;  // the all-round check stays off
+  o.weights = plainFieldWeights(field);
+  EXPECT_LT(o.localSearch.coarseSpanDeg, 360);
+  EXPECT_EQ(checkHeadings(field, queries, poses, o), 1);
+  EXPECT_LT(angleDegrees(poses[0].R, truth.R), 4.0);
+  EXPECT_TRUE(poses[1].R.isApprox(turned.R)) << "cameras are left to the all-round check";
 }
