@@ -5,6 +5,9 @@
 //   3. a component with no peak joins the nearest peak when it comes within maxGapPx of it
 //      (a peak that landed just off its object, or an object cut in two by an occluder), and is
 //      dropped otherwise (foreground with no detected object).
+// A peak on the background takes part in step 2 for the component that encloses it (it lies in
+// a hole of it) or else the nearest component within maxGapPx: the heatmap found an object whose
+// middle the foreground missed, and without a share it would get no pixels at all.
 // Pixels of no peak are -1.
 //
 // With weak peaks (below the detector's score threshold, DetectorConfig::weakScoreThreshold):

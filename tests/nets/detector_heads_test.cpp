@@ -274,6 +274,28 @@ TEST(DetectorMasks, ForegroundIsSplitAmongPeaksByComponentAndDistance) {
   EXPECT_EQ(cv::countNonZero(labels == -1), 60 * 100 - 40 * 20 - 100 - 9);
 }
 
+TEST(DetectorMasks, APeakOffTheForegroundSharesTheComponentAroundOrNextToIt) {
+  cv::Mat fg(60, 140, CV_8UC1, cv::Scalar(0));
+  // Two touching objects as one component: peak 0 on the left one; peak 1 sits in a hole (the
+  // mask caught the right object's rim, not its middle).
+  fg(cv::Rect(10, 10, 60, 30)).setTo(255);
+  fg(cv::Rect(45, 18, 14, 14)).setTo(0);
+  // Peak 2 lands 5 px off a component that also holds peak 3; peak 4 is 20 px from anything.
+  fg(cv::Rect(90, 10, 40, 20)).setTo(255);
+  const std::vector<cv::Point2d> peaks = {{20, 25}, {52, 25}, {110, 35}, {125, 20}, {100, 55}};
+  cv::Mat labels = assignForegroundToPeaks(fg, peaks, 8.0);
+  EXPECT_EQ(labels.at<int>(25, 12), 0);
+  EXPECT_EQ(labels.at<int>(25, 65), 1);  // the rim right of the hole: nearer peak 1 than peak 0
+  EXPECT_EQ(labels.at<int>(12, 52), 1);
+  EXPECT_EQ(labels.at<int>(25, 52), -1);  // the hole itself stays background
+  EXPECT_EQ(cv::countNonZero(labels == 1), cv::countNonZero(labels(cv::Rect(37, 10, 33, 30)) == 1));
+  EXPECT_GT(cv::countNonZero(labels == 1), 0);
+  EXPECT_EQ(labels.at<int>(28, 108), 2);  // the lower middle goes to the peak just below it
+  EXPECT_EQ(labels.at<int>(15, 128), 3);
+  EXPECT_EQ(cv::countNonZero(labels == 4), 0);
+  EXPECT_EQ(cv::countNonZero(labels == 2) + cv::countNonZero(labels == 3), 40 * 20);
+}
+
 TEST(DetectorMasks, AWeakPeakOnAStrongPeaksObjectOfItsCategoryHandsItsPixelsOver) {
   cv::Mat fg(60, 120, CV_8UC1, cv::Scalar(0));
   fg(cv::Rect(10, 10, 40, 20)).setTo(255);  // strong peak 0 (category 1) and weak peak 1 (category 1)
