@@ -280,7 +280,7 @@ TEST(DetectorMasks, APeakOffTheForegroundSharesTheComponentAroundOrNextToIt) {
   // mask caught the right object's rim, not its middle).
   fg(cv::Rect(10, 10, 60, 30)).setTo(255);
   fg(cv::Rect(45, 18, 14, 14)).setTo(0);
-  // Peak 2 lands 5 px off a component that also holds peak 3; peak 4 is 20 px from anything.
+  // Peak 2 lands 6 px below a component that also holds peak 3; peak 4 is 20 px from anything.
   fg(cv::Rect(90, 10, 40, 20)).setTo(255);
   const std::vector<cv::Point2d> peaks = {{20, 25}, {52, 25}, {110, 35}, {125, 20}, {100, 55}};
   cv::Mat labels = assignForegroundToPeaks(fg, peaks, 8.0);
