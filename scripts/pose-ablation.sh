@@ -23,7 +23,7 @@ field="$root/assets/field/model"
 mkdir -p "$out"
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 
-variants=("full:$root/assets/pose/pose.json")
+variants=("full:$root/assets/pose/paper.json")
 for cfg in "$root"/assets/pose/ablation/*.json; do variants+=("$(basename "$cfg" .json):$cfg"); done
 
 run_variant() {  # name config

@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--detector", options.detector,
                  "Take the detector from this model folder instead (e.g. assets/detector_v5, the slower, more "
                  "accurate one)");
+  app.add_option("--pose", options.pose,
+                 "Take the pose regression from this model folder instead (e.g. assets/pose_v3, the paper's heads on "
+                 "[f, g, v])");
   app.add_option("--image", options.imageMode, "Image panel mode")->check(CLI::IsMember({"color", "depth"}));
   try {
     app.parse(argc, argv);

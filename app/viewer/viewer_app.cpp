@@ -54,12 +54,17 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   if (!options_.assets.empty() && !std::filesystem::is_directory(options_.assets, ec))
     state_.error = options_.assets + ": --assets must be a folder holding detector/, pose/ and field/";
   ModelFolders folders = options_.assets.empty() ? findModelFolders() : modelFoldersIn(options_.assets);
-  if (!options_.detector.empty()) {
-    // Taken even when wrong, so that Detect reports it too instead of quietly using the default.
-    folders.detector = options_.detector;
-    if (!std::filesystem::exists(folders.detector / "detector.pt", ec))
-      state_.error = options_.detector + ": --detector must be a detector model folder (no detector.pt in it)";
-  }
+  // --detector and --pose are taken even when wrong, so that Detect reports it too instead of
+  // quietly using the default.
+  auto overrideFolder = [&](const std::string& chosen, std::filesystem::path& folder, const char* flag,
+                            const char* kind, const char* weights) {
+    if (chosen.empty()) return;
+    folder = chosen;
+    if (!std::filesystem::exists(folder / weights, ec))
+      state_.error = chosen + ": " + flag + " must be a " + kind + " model folder (no " + weights + " in it)";
+  };
+  overrideFolder(options_.detector, folders.detector, "--detector", "detector", "detector.pt");
+  overrideFolder(options_.pose, folders.pose, "--pose", "pose", "pose_manifest.json");
   detection_ = std::make_unique<DetectionJob>(folders);
   loadFieldWeights(state_, folders);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");

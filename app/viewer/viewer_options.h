@@ -25,6 +25,7 @@ struct ViewerOptions {
   bool bench = false;           // print frame, re-mesh and Detect timings (median) and quit
   std::string assets;           // models from this assets folder (detector/, pose/, field/); empty: found like the demo
   std::string detector;         // this detector model folder instead of the assets' detector/ (e.g. assets/detector_v5)
+  std::string pose;             // this pose model folder instead of the assets' pose/ (e.g. assets/pose_v3)
 };
 
 // "1280x800" -> width, height; throws std::invalid_argument otherwise.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -100,6 +101,38 @@ TEST(ViewerBadModel, ADetectorFolderWithoutWeightsIsAnErrorNamingIt) {
   ViewerApp app(options, false);
   EXPECT_NE(app.state().error.find(options.detector), std::string::npos) << app.state().error;
   EXPECT_NE(app.state().error.find("--detector"), std::string::npos) << app.state().error;
+}
+
+TEST(ViewerBadModel, APoseFolderWithoutAManifestIsAnErrorNamingIt) {
+  ViewerOptions options;
+  options.headless = true;
+  options.noDemo = true;
+  options.pose = (kAssets / "detector").string();  // a model folder, but not a pose model's
+  ViewerApp app(options, false);
+  EXPECT_NE(app.state().error.find(options.pose), std::string::npos) << app.state().error;
+  EXPECT_NE(app.state().error.find("--pose"), std::string::npos) << app.state().error;
+}
+
+// The previous pose model, chosen by --pose, runs Detect on the demo frame and gives other poses
+// than the shipped one (so the option reaches the pipeline).
+TEST(ViewerPoseOption, TheKeptV3PoseModelRunsDetect) {
+  auto detectWith = [](const std::string& pose) {
+    ViewerOptions options;
+    options.headless = true;
+    options.pose = pose;
+    options.framePrefix = (kAssets / "demo/clean/0000").string();
+    options.detect = true;
+    ViewerApp app(options, false);
+    EXPECT_TRUE(app.state().error.empty()) << app.state().error;
+    return app.state().predictions;
+  };
+  const auto v3 = detectWith((kAssets / "pose_v3").string());
+  const auto shipped = detectWith("");
+  ASSERT_FALSE(v3.empty());
+  ASSERT_EQ(v3.size(), shipped.size());
+  double largestSizeGap = 0;
+  for (size_t i = 0; i < v3.size(); ++i) largestSizeGap = std::max(largestSizeGap, (v3[i].pose.size - shipped[i].pose.size).norm());
+  EXPECT_GT(largestSizeGap, 1e-4);
 }
 
 // The other shipped detector, chosen by --detector, runs Detect on the demo frame.
