@@ -40,6 +40,7 @@ struct EvalArgs {
   int refine = 0;
   int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   int refineSteps = nets::SdfAlignmentOptions{}.steps, refinePoints = nets::SdfAlignmentOptions{}.maxPoints;
+  std::string refineScale = nets::SdfAlignmentOptions{}.optimiseScale ? "on" : "off";
   bool noChamfer = false;
   std::string pointClassifier = "on", classifierModel = "assets/classifier";
   float pointClassifierProbability = nets::PointCategoryOptions{}.minProbability;
@@ -119,6 +120,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   o.pipeline.refineIterations = a.refine;
   o.pipeline.poseSubsets = a.poseSubsets;
   o.pipeline.refine.alignment.steps = a.refineSteps;
+  o.pipeline.refine.alignment.optimiseScale = a.refineScale == "on";
   o.pipeline.refine.alignment.maxPoints = a.refinePoints;
   // Ground-truth masks come with the true categories: nothing for the classifier to correct.
   o.pipeline.pointCategory.classifier =
@@ -164,6 +166,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   j["masks"] = a.masks;
   j["refine_iterations"] = a.refine;
   j["refine_steps"] = a.refineSteps;
+  j["refine_scale"] = a.refineScale;
   j["refine_points"] = a.refinePoints;
   j["point_classifier"] = {{"enabled", o.pipeline.pointCategory.classifier != nullptr},
                            {"model", o.pipeline.pointCategory.classifier ? a.classifierModel : ""},
@@ -233,6 +236,10 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--pose", args->poseModel, "pose model folder (stage pipeline)")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
   addPoseSubsetsOption(cmd, args->poseSubsets, "stage pipeline: ");
+  cmd->add_option("--refine-scale", args->refineScale,
+                  "stage pipeline: on or off: each IR alignment also rescales the object (off: the pose regression's size stays)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   cmd->add_option("--refine-steps", args->refineSteps, "stage pipeline: gradient steps of each IR alignment")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();

@@ -81,10 +81,12 @@ SdfAlignmentResult alignToField(FieldModel& field, Category category, const std:
   // Updates in canonical units (translation divided by the scale) so one learning rate fits all.
   torch::Tensor w = torch::zeros({3}, torch::TensorOptions(d).requires_grad(true));
   torch::Tensor dt = torch::zeros({3}, torch::TensorOptions(d).requires_grad(true));
-  torch::Tensor ds = torch::zeros({}, torch::TensorOptions(d).requires_grad(true));
+  torch::Tensor ds = torch::zeros({}, torch::TensorOptions(d).requires_grad(o.optimiseScale));
   torch::Tensor v = v0.clone().set_requires_grad(o.optimiseCode);
   std::vector<torch::optim::OptimizerParamGroup> groups;
-  groups.emplace_back(std::vector<torch::Tensor>{w, dt, ds}, std::make_unique<torch::optim::AdamOptions>(o.learningRate));
+  std::vector<torch::Tensor> poseParams{w, dt};
+  if (o.optimiseScale) poseParams.push_back(ds);
+  groups.emplace_back(poseParams, std::make_unique<torch::optim::AdamOptions>(o.learningRate));
   if (o.optimiseCode)
     groups.emplace_back(std::vector<torch::Tensor>{v}, std::make_unique<torch::optim::AdamOptions>(o.codeLearningRate));
   torch::optim::Adam adam(std::move(groups), torch::optim::AdamOptions(o.learningRate));

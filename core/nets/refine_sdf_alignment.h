@@ -1,8 +1,9 @@
 // The alignment step of the iterative refinement (paper 4.2, "IR"): move the reconstructed shape
 // onto the observed points through the field's SDF. A similarity update (rotation
-// R0 exp([w]x), translation t0 + dt, scale s0 exp(ds)) takes the observed points to the canonical
-// frame, x = (R0 exp([w]x))^T (p - t0 - dt) / (s0 exp(ds)); a few Adam steps drive the SDF there
-// to 0, optionally updating the deformation code v with it (regularised towards where it started).
+// R0 exp([w]x), translation t0 + dt, scale s0 exp(ds); the scale only with optimiseScale) takes
+// the observed points to the canonical frame, x = (R0 exp([w]x))^T (p - t0 - dt) / (s0 exp(ds));
+// a few Adam steps drive the SDF there to 0, optionally updating the deformation code v with it
+// (regularised towards where it started).
 // The residual is clamped so points that do not belong to the object (mask leaks) stop pulling.
 #pragma once
 #include <torch/torch.h>
@@ -20,6 +21,10 @@ struct SdfAlignmentOptions {
   int steps = 30;
   double learningRate = 0.01;   // rotation (rad), translation and log-scale in canonical units
   bool optimiseCode = true;
+  // Off (session 20): the regression's size stays and only R, t and v move. On validation, with
+  // the scale free, exact IoU50 fell 2.0 / 7.7 points (clean / real style, pose model v4) and
+  // 5°5cm 1.2 / 4.9: a partial view's SDF fit shrinks or stretches boxes the regression sized right.
+  bool optimiseScale = false;
   double codeLearningRate = 0.005;
   double codeRegularisation = 1e-2;  // weight of |v - v0|^2
   double residualClamp = 0.05;       // canonical units; |SDF| beyond it gives no gradient
