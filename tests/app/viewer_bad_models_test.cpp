@@ -131,7 +131,8 @@ TEST(ViewerPoseOption, TheKeptV3PoseModelRunsDetect) {
   ASSERT_FALSE(v3.empty());
   ASSERT_EQ(v3.size(), shipped.size());
   double largestSizeGap = 0;
-  for (size_t i = 0; i < v3.size(); ++i) largestSizeGap = std::max(largestSizeGap, (v3[i].pose.size - shipped[i].pose.size).norm());
+  for (size_t i = 0; i < v3.size(); ++i)
+    largestSizeGap = std::max(largestSizeGap, (v3[i].pose.size - shipped[i].pose.size).norm());
   EXPECT_GT(largestSizeGap, 1e-4);
 }
 

@@ -14,34 +14,14 @@
 #include "core/nets/field_query.h"
 #include "core/nets/field_weights_export.h"
 #include "core/nets/pipeline_heading_check.h"
+#include "shipped_field_surface.h"
 
 using namespace dtf;
 using namespace dtf::nets;
+using dtf::nets::test::shippedField;
+using dtf::nets::test::surfaceQuery;
 
 namespace {
-// Points on the instance's surface at the pose (every third vertex of a 48³ mesh), as a query.
-PoseQuery surfaceQuery(FieldModel& field, const std::string& instance, const ObjectPose& pose) {
-  const int i = field.instanceIndex(instance);
-  EXPECT_GE(i, 0) << instance;
-  FieldMeshOptions mo;
-  mo.resolution = 48;
-  const FieldCode code = instanceFieldCode(field, i);
-  TriangleMesh mesh = extractFieldMesh(field, code, mo);
-  PoseQuery q;
-  q.category = code.category;
-  for (size_t k = 0; k < mesh.vertices.size(); k += 3)
-    q.points.push_back((pose.R * (pose.scale() * mesh.vertices[k].cast<double>()) + pose.t).cast<float>());
-  q.templateCode = code.templateCode;
-  q.deformCode = code.deformCode;
-  return q;
-}
-
-FieldModel shippedField() {
-  const auto dir = std::filesystem::path(DTF_SOURCE_DIR) / "assets/field/model";
-  EXPECT_TRUE(std::filesystem::exists(dir / "manifest.json"));
-  return loadFieldModel(dir);
-}
-
 // Seen from above and in front, turned a little about its up axis.
 ObjectPose tiltedPose() {
   ObjectPose p;

@@ -7,37 +7,32 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <filesystem>
 
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
 #include "core/nets/refine_sdf_alignment.h"
+#include "shipped_field_surface.h"
 
 using namespace dtf;
 using namespace dtf::nets;
 
 namespace {
+// Points on mug_0000's surface at a pose seen from above.
 struct Scene {
-  FieldModel field = loadFieldModel(std::filesystem::path(DTF_SOURCE_DIR) / "assets/field/model");
-  FieldCode code;
+  FieldModel field = test::shippedField();
   ObjectPose truth;
-  std::vector<Eigen::Vector3f> points;
+  PoseQuery observed;
 };
 
 Scene mugScene() {
   Scene s;
-  const int i = s.field.instanceIndex("mug_0000");
-  EXPECT_GE(i, 0);
-  s.code = instanceFieldCode(s.field, i);
-  FieldMeshOptions mo;
-  mo.resolution = 40;
-  TriangleMesh mesh = extractFieldMesh(s.field, s.code, mo);
   s.truth.R = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitX()).toRotationMatrix();
   s.truth.t = Eigen::Vector3d(0.0, 0.02, 0.7);
   s.truth.size = Eigen::Vector3d(0.11, 0.09, 0.08);
-  for (size_t k = 0; k < mesh.vertices.size(); k += 3)
-    s.points.push_back((s.truth.R * (s.truth.scale() * mesh.vertices[k].cast<double>()) + s.truth.t).cast<float>());
+  s.observed = test::surfaceQuery(s.field, "mug_0000", s.truth);
   return s;
+}
+
+SdfAlignmentResult align(Scene& s, const ObjectPose& start, const SdfAlignmentOptions& o) {
+  return alignToField(s.field, s.observed.category, s.observed.deformCode, s.observed.points, start, o);
 }
 
 ObjectPose offStart(const ObjectPose& truth) {
@@ -56,9 +51,10 @@ TEST(SdfAlignment, FreeScaleShrinksATooLargeStartTowardsTheTruth) {
   o.optimiseScale = true;
   o.optimiseCode = false;
   o.steps = 60;
-  const SdfAlignmentResult r = alignToField(s.field, s.code.category, s.code.deformCode, s.points, start, o);
+  const SdfAlignmentResult r = align(s, start, o);
   const double startRatio = start.scale() / s.truth.scale(), endRatio = r.pose.scale() / s.truth.scale();
-  EXPECT_LT(std::abs(endRatio - 1), 0.5 * std::abs(startRatio - 1)) << "scale ratio " << startRatio << " -> " << endRatio;
+  EXPECT_LT(std::abs(endRatio - 1), 0.5 * std::abs(startRatio - 1))
+      << "scale ratio " << startRatio << " -> " << endRatio;
   EXPECT_LT(r.finalLoss, r.initialLoss);
 }
 
@@ -70,7 +66,7 @@ TEST(SdfAlignment, FixedScaleKeepsTheStartSizeAndStillMovesTheTranslation) {
   EXPECT_FALSE(o.optimiseScale) << "the default keeps the regression's size";
   o.optimiseCode = false;
   o.steps = 60;
-  const SdfAlignmentResult r = alignToField(s.field, s.code.category, s.code.deformCode, s.points, start, o);
+  const SdfAlignmentResult r = align(s, start, o);
   EXPECT_NEAR((r.pose.size - start.size).norm(), 0.0, 1e-6);  // float round-off of s0 exp(0)
   EXPECT_LT((r.pose.t - s.truth.t).norm(), (start.t - s.truth.t).norm());
   EXPECT_LT(r.finalLoss, r.initialLoss);
