@@ -33,6 +33,13 @@ add_subdirectory(core)
 add_subdirectory(core/nets)
 add_subdirectory(render)
 add_subdirectory(app)
+
+# `cmake --install build --prefix P`: P/bin/dtf, P/bin/dtf-viewer and P/share/dtf/assets, the
+# layout in which both programs find the shipped models and demo frames (core/common/shipped_assets.h).
+# Fixed folder names, not GNUInstallDirs', so that the programs' search (EXE/../share/dtf/assets)
+# matches whatever the prefix.
+install(TARGETS dtf dtf-viewer RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION share/dtf/assets)
 if(DTF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

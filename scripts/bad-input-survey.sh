@@ -56,8 +56,8 @@ case_run() {
   fi
   printf '| %d | %s | %s | %s | %s |\n' "$n" "$what" "$expect" "$verdict" "${said:-(nothing)}"
 }
-detect() { "$dtf" detect --no-pose --threads 1 --model "$assets/detector" --frame "$1/0000" --out "$work/r.json"; }
-detect_pose() { "$dtf" detect --threads 1 --model "$assets/detector" --pose "$assets/pose" --field "$assets/field/model" --frame "$1/0000" --out "$work/r.json"; }
+detect() { "$dtf" detect --no-pose --threads 1 --detector "$assets/detector" --frame "$1/0000" --out "$work/r.json"; }
+detect_pose() { "$dtf" detect --threads 1 --detector "$assets/detector" --pose "$assets/pose" --field "$assets/field/model" --frame "$1/0000" --out "$work/r.json"; }
 view() { "$viewer" --headless --frames 1 --size 320x200 --screenshot "$work/v.png" "$@"; }
 
 # --- image files ---------------------------------------------------------------------------
@@ -149,26 +149,26 @@ jq '.frames[0].objects[0].t[0] = "x"' "$pred" >pred-tstr.json
 case_run metrics_t_string error "results JSON: t holds a string" -- "$dtf" metrics --gt "$gt" --pred pred-tstr.json
 
 # --- model files ------------------------------------------------------------------------------
-case_run detector_missing error "detector folder missing" -- "$dtf" detect --no-pose --threads 1 --model nowhere --frame "$demo/0000" --out r.json
+case_run detector_missing error "detector folder missing" -- "$dtf" detect --no-pose --threads 1 --detector nowhere --frame "$demo/0000" --out r.json
 mkdir -p det-cut && cp "$assets"/detector/*.json det-cut/ && head -c 3000 "$assets/detector/detector.pt" >det-cut/detector.pt
-case_run detector_truncated error "detector.pt truncated" -- "$dtf" detect --no-pose --threads 1 --model det-cut --frame "$demo/0000" --out r.json
-case_run detector_is_pose error "pose model given as the detector (other network)" -- "$dtf" detect --no-pose --threads 1 --model "$assets/pose" --frame "$demo/0000" --out r.json
+case_run detector_truncated error "detector.pt truncated" -- "$dtf" detect --no-pose --threads 1 --detector det-cut --frame "$demo/0000" --out r.json
+case_run detector_is_pose error "pose model given as the detector (other network)" -- "$dtf" detect --no-pose --threads 1 --detector "$assets/pose" --frame "$demo/0000" --out r.json
 mkdir -p det-cfg && cp "$assets"/detector/* det-cfg/
 jq '.baseWidth = 8' "$assets/detector/detector_config.json" >det-cfg/detector_config.json
-case_run detector_other_config error "detector config says baseWidth 8 (weights of another config)" -- "$dtf" detect --no-pose --threads 1 --model det-cfg --frame "$demo/0000" --out r.json
+case_run detector_other_config error "detector config says baseWidth 8 (weights of another config)" -- "$dtf" detect --no-pose --threads 1 --detector det-cfg --frame "$demo/0000" --out r.json
 mkdir -p field-cut && cp "$assets"/field/model/*.json field-cut/ && head -c 5000 "$assets/field/model/field.pt" >field-cut/field.pt
-case_run field_truncated error "field.pt truncated" -- "$dtf" field mesh --model field-cut --category mug --out m.glb --threads 1
-case_run field_is_detector error "detector folder given as the field" -- "$dtf" field mesh --model "$assets/detector" --category mug --out m.glb --threads 1
+case_run field_truncated error "field.pt truncated" -- "$dtf" field mesh --field field-cut --category mug --out m.glb --threads 1
+case_run field_is_detector error "detector folder given as the field" -- "$dtf" field mesh --field "$assets/detector" --category mug --out m.glb --threads 1
 mkdir -p pose-cut && cp "$assets"/pose/*.json pose-cut/ && head -c 4000 "$assets/pose/pose.pt" >pose-cut/pose.pt
-case_run pose_truncated error "pose.pt truncated" -- "$dtf" detect --threads 1 --model "$assets/detector" --pose pose-cut --field "$assets/field/model" --frame "$demo/0000" --out r.json
+case_run pose_truncated error "pose.pt truncated" -- "$dtf" detect --threads 1 --detector "$assets/detector" --pose pose-cut --field "$assets/field/model" --frame "$demo/0000" --out r.json
 mkdir -p assets-dtfw && cp -r "$assets/detector" "$assets/pose" "$assets/field" assets-dtfw/ && head -c 5000 "$assets/field/field.dtfw" >assets-dtfw/field/field.dtfw
 case_run viewer_dtfw_truncated error "viewer: field.dtfw truncated" -- view --assets assets-dtfw --edit mug "$demo/0000"
 for i in $(seq 1 40); do echo "v $((1000 + i)) 1000 1000"; done >far-points.obj
-case_run fit_far_points error "field fit: cloud outside the canonical cube" -- "$dtf" field fit --model "$assets/field/model" --points far-points.obj --category mug --out c.json --threads 1
+case_run fit_far_points error "field fit: cloud outside the canonical cube" -- "$dtf" field fit --field "$assets/field/model" --points far-points.obj --category mug --out c.json --threads 1
 printf 'v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\n' >three-points.obj
-case_run fit_three_points error "field fit: three points" -- "$dtf" field fit --model "$assets/field/model" --points three-points.obj --category mug --out c.json --threads 1
+case_run fit_three_points error "field fit: three points" -- "$dtf" field fit --field "$assets/field/model" --points three-points.obj --category mug --out c.json --threads 1
 printf 'ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 nan\n0 0 0\n' >nan.ply
-case_run fit_nan_ply error "field fit: ASCII PLY with nan" -- "$dtf" field fit --model "$assets/field/model" --points nan.ply --category mug --out c.json --threads 1
+case_run fit_nan_ply error "field fit: ASCII PLY with nan" -- "$dtf" field fit --field "$assets/field/model" --points nan.ply --category mug --out c.json --threads 1
 
 # --- paths and outputs -----------------------------------------------------------------------
 frame_copy "sp ace/ünïcødé frame"
@@ -182,9 +182,9 @@ else
   case_run out_read_only error "--out in a read-only folder" -- "$dtf" metrics --gt "$gt" --pred "$pred" --out ro/m.json
 fi
 case_run out_is_folder error "--out names a folder" -- "$dtf" metrics --gt "$gt" --pred "$pred" --out ro
-case_run out_folder_missing error "--out in a folder that does not exist" -- "$dtf" field mesh --model "$assets/field/model" --category mug --res 16 --out no/such/m.glb --threads 1
-case_run export_bad_ext error "--out with an unknown extension (.xyz)" -- "$dtf" field mesh --model "$assets/field/model" --category mug --res 16 --out m.xyz --threads 1
-case_run frame_is_folder error "--frame names a folder" -- "$dtf" detect --no-pose --threads 1 --model "$assets/detector" --frame "$demo" --out r.json
+case_run out_folder_missing error "--out in a folder that does not exist" -- "$dtf" field mesh --field "$assets/field/model" --category mug --res 16 --out no/such/m.glb --threads 1
+case_run export_bad_ext error "--out with an unknown extension (.xyz)" -- "$dtf" field mesh --field "$assets/field/model" --category mug --res 16 --out m.xyz --threads 1
+case_run frame_is_folder error "--frame names a folder" -- "$dtf" detect --no-pose --threads 1 --detector "$assets/detector" --frame "$demo" --out r.json
 case_run viewer_not_a_frame error "viewer: a path that is no frame" -- view "$work/nothing-here"
 
 echo

@@ -4,12 +4,18 @@
 #   DATA        clean test scenes:      dtf synth --out DATA --split test --scenes 20 --views 4 --seed 2
 #   DATA_REAL   real-style test scenes: the same with --style real
 #   FIELD_DATA  field test instances:   dtf synth instances --out FIELD_DATA --split test --per-category 5 --seed 1
+# `scripts/screenshots.sh --viewer`: only the viewer's pictures (screenshots/viewer_*.png), which
+# need nothing but the bundled demo and models: after a change to the viewer's look.
 # The window picture (viewer_detect.png) needs xvfb-run; without it that one is skipped.
-# The pictures that do not depend on a model (shapes, frames, viewer_frame_boxes, viewer_depth,
-# viewer_open_error) are made by `dtf shapes sheet`, `dtf synth sheet` and the headless viewer.
+# The pictures of shapes and frames are made by `dtf shapes sheet` and `dtf synth sheet`.
 set -euo pipefail
-[ $# -eq 3 ] || { echo "usage: scripts/screenshots.sh DATA DATA_REAL FIELD_DATA" >&2; exit 2; }
-data="$1" real="$2" fielddata="$3"
+viewer_only=0
+if [ $# -eq 1 ] && [ "$1" = --viewer ]; then
+  viewer_only=1
+else
+  [ $# -eq 3 ] || { echo "usage: scripts/screenshots.sh DATA DATA_REAL FIELD_DATA | --viewer" >&2; exit 2; }
+  data="$1" real="$2" fielddata="$3"
+fi
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 dtf=build/app/dtf viewer=build/app/dtf-viewer out=screenshots
@@ -19,11 +25,19 @@ export OMP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=1
 # The viewer keeps recent files and window settings in XDG_CONFIG_HOME: keep the user's untouched.
 export XDG_CONFIG_HOME="$tmp/config"
 
+if [ "$viewer_only" = 0 ]; then
 # 128^3: at 64^3 the thin bowl walls and laptop lids fall between grid points and show stripes
-"$dtf" field pictures --model assets/field/model --data "$fielddata" --split test --res 128 --out-dir "$out" --threads 2
+"$dtf" field pictures --field assets/field/model --data "$fielddata" --split test --res 128 --out "$out" --threads 2
 "$dtf" detect --frame "$data/scenes/test/0010" --out "$tmp/r.json" --no-pose --overlay "$out/detector.png" --threads 2
 "$dtf" detect --frame "$data/scenes/test/0052" --out "$tmp/r.json" --boxes "$out/pose_clean.png" --threads 2
 "$dtf" detect --frame "$real/scenes/test/0052" --out "$tmp/r.json" --boxes "$out/pose_real.png" --threads 2
+fi
+
+# The viewer at its default size (1280x800), headless.
+"$viewer" --headless --frame assets/demo/clean/0001 --select 0 --screenshot "$out/viewer_frame_boxes.png"
+"$viewer" --headless --frame assets/demo/real/0001 --image depth --screenshot "$out/viewer_depth.png"
+# A frame that is not there: the error popup (the run exits 1, as a scripted run must).
+"$viewer" --headless --frame assets/demo/clean/0009 --screenshot "$out/viewer_open_error.png" >/dev/null 2>&1 || true
 
 "$viewer" --headless --frame assets/demo/clean/0001 --detect --select 0 --edit object:0 --view shape \
   --panel editor objects --screenshot "$out/viewer_code_editor.png"

@@ -28,6 +28,11 @@ dtf_add_test_suite(dtf_app_tests app dtf_render dtf_nets dtf_core)
 # Command-line and window tests that run the real programs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake OPTIONAL)
+# Further command-line cases, one file per concern (tests/cli_*.cmake).
+file(GLOB dtf_cli_case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.cmake)
+foreach(case_file ${dtf_cli_case_files})
+  include(${case_file})
+endforeach()
 
 # Benchmarks: programs that print timings, not tests (timings are not asserted anywhere).
 add_executable(dtf_bench_marching_cubes ${CMAKE_CURRENT_SOURCE_DIR}/bench/marching_cubes_bench.cpp)

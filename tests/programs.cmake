@@ -33,11 +33,12 @@ target_link_libraries(dtf_render_bench PRIVATE dtf_render dtf_core)
 target_include_directories(dtf_render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
 
 # Root writes into read-only folders anyway, so the tests of that case skip themselves when the
-# suite runs as root (as CI does): run them once more as the unprivileged user nobody.
+# suite runs as root (as CI does): run them once more as the unprivileged user nobody, from a copy
+# of the binary where the build folder is private (tests/cli/run_as_unprivileged.sh).
 if(TARGET dtf_core_tests)
   add_test(NAME core.read_only_folders_unprivileged
-           COMMAND bash -c "if [ \"$(id -u)\" = 0 ] && command -v runuser >/dev/null; then exec runuser -u nobody -- \"$0\" --gtest_filter='*ReadOnly*'; else exec \"$0\" --gtest_filter='*ReadOnly*'; fi"
-                   $<TARGET_FILE:dtf_core_tests>)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_as_unprivileged.sh $<TARGET_FILE:dtf_core_tests>
+                   --gtest_filter=*ReadOnly*)
   set_tests_properties(core.read_only_folders_unprivileged PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "SKIPPED ]")
 endif()
 
@@ -45,13 +46,13 @@ if(TARGET dtf)
   # `dtf bench` end to end with the point classifier and the category and heading checks on the
   # demo frames: the command runs and reports each one's stage (timings printed, never asserted).
   add_test(NAME cli.bench_end_to_end_with_checks
-           COMMAND $<TARGET_FILE:dtf> bench --frames ${PROJECT_SOURCE_DIR}/assets/demo/clean --end-to-end-only
+           COMMAND $<TARGET_FILE:dtf> bench --frames-dir ${PROJECT_SOURCE_DIR}/assets/demo/clean --end-to-end-only
                    --category-check on --heading-check on --repeats 1 --threads 1 --pose-subsets 2
                    --detector ${PROJECT_SOURCE_DIR}/assets/detector --pose ${PROJECT_SOURCE_DIR}/assets/pose
                    --field ${PROJECT_SOURCE_DIR}/assets/field/model --classifier ${PROJECT_SOURCE_DIR}/assets/classifier)
   set_tests_properties(cli.bench_end_to_end_with_checks PROPERTIES TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
-                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*point classifier [0-9.]+ ms/frame.*ms/object [(]2 point subsets[)].*category check [0-9.]+ ms/frame, heading check [0-9.]+ ms/frame")
+                       PASS_REGULAR_EXPRESSION "FPS at 640x480.*point classifier [0-9.]+ m?s/frame.*s/object [(]2 point subsets[)].*category check [0-9.]+ m?s/frame, heading check [0-9.]+ m?s/frame")
 endif()
 
 if(TARGET dtf)
@@ -62,7 +63,7 @@ if(TARGET dtf)
            COMMAND bash -c "set -e; rm -rf '${DTF_CLS}'; mkdir -p '${DTF_CLS}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_CLS}/set/scenes/train'
              '$<TARGET_FILE:dtf>' train classifier --data '${DTF_CLS}/set' --validation '${DTF_CLS}/set' --validation-split train --config '${PROJECT_SOURCE_DIR}/assets/classifier/tiny.json' --out '${DTF_CLS}/model' --steps 6 --threads 1
              test -s '${DTF_CLS}/model/classifier_manifest.json' && test -s '${DTF_CLS}/model/log.csv' && test -s '${DTF_CLS}/model/loss_curve.png'
-             '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --model '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${DTF_CLS}/model' --out '${DTF_CLS}/r.json' --threads 1
+             '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${DTF_CLS}/model' --out '${DTF_CLS}/r.json' --threads 1
              grep -q '\"category\"' '${DTF_CLS}/r.json' && grep -q '\"point_probabilities\"' '${DTF_CLS}/r.json' && grep -q '\"detector_score\"' '${DTF_CLS}/r.json'")
   set_tests_properties(cli.train_classifier_then_detect PROPERTIES TIMEOUT 180
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
@@ -77,7 +78,7 @@ if(TARGET dtf)
            COMMAND bash -c "set -e; rm -rf '${DTF_OVR}'; mkdir -p '${DTF_OVR}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_OVR}/set/scenes/test'
              '$<TARGET_FILE:dtf>' eval --data '${DTF_OVR}/set' --stage pipeline --no-chamfer --max-frames 1 --weak-score-threshold 0 --pose-subsets 2 --detector-mirror on --mug-heading on --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --out '${DTF_OVR}/e.json' --threads 1
              grep -q '\"weak_score_threshold\": 0.0' '${DTF_OVR}/e.json' && grep -q '\"pose_subsets\": 2' '${DTF_OVR}/e.json' && grep -q '\"detector_mirror\": true' '${DTF_OVR}/e.json' && grep -q '\"mug_heading\": true' '${DTF_OVR}/e.json'
-             '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --model '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --weak-score-threshold 0.1 --pose-subsets 3 --out '${DTF_OVR}/r.json' --threads 1
+             '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --weak-score-threshold 0.1 --pose-subsets 3 --out '${DTF_OVR}/r.json' --threads 1
              grep -q '\"pose_subsets\": 3' '${DTF_OVR}/r.json' && echo overrides-ok")
   set_tests_properties(cli.decoding_overrides_reach_the_reports PROPERTIES TIMEOUT 180
                        ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "overrides-ok")

@@ -1,5 +1,5 @@
-// `dtf bench [--frames DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]
-// [--heading-check M] [--point-classifier on|off] [--pose-subsets K]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default assets/demo). Every frame
+// `dtf bench [--frames-dir DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]
+// [--heading-check M] [--point-classifier on|off] [--pose-subsets K]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default the shipped demo). Every frame
 // runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
 // FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
 // time them per object. Medians over all runs. BENCH.json:
@@ -15,6 +15,9 @@
 
 #include "app/cli/command.h"
 #include "app/cli/decoding_options.h"
+#include "core/common/median.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/io/nocs_frame_reader.h"
@@ -24,34 +27,28 @@
 #include "core/nets/pipeline_estimator.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/torch_runtime.h"
+#include "core/nets/training_progress_bar.h"
 
 namespace dtf::cli {
 namespace {
 
 struct BenchArgs {
-  std::string frames = "assets/demo", out, detector = "assets/detector", pose = "assets/pose", field = "assets/field/model",
-              device = "cpu";
+  // Empty model folders are the shipped ones (shared_options.h).
+  std::string frames = shippedAssetPath("demo"), out, detector, pose, field, device = "cpu";
   int repeats = 5, refine = 2, threads = 0;
   int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   std::string detectorMirror = "auto";
   std::string mugHeading = "auto";
   std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
   std::string headingCheck = "auto";   // the same
-  std::string pointClassifier = "on", classifier = "assets/classifier";
+  std::string pointClassifier = "on", classifier;
   bool endToEndOnly = false;           // skip the optional stages' pass (it takes minutes)
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // The frames of `folder`, or when it holds none those of its subfolders (assets/demo keeps its
 // clean and real-style frames in clean/ and real/), in name order.
 std::vector<std::string> framesToBenchmark(const std::string& folder) {
-  if (!std::filesystem::is_directory(folder)) throw InputError(folder, "--frames must be a folder of NOCS-layout frames");
+  if (!std::filesystem::is_directory(folder)) throw InputError(folder, "--frames-dir must be a folder of NOCS-layout frames");
   std::vector<std::string> prefixes = listNocsFrames(folder);
   if (!prefixes.empty()) return prefixes;
   std::vector<std::filesystem::path> subfolders;
@@ -68,6 +65,7 @@ void runBench(const BenchArgs& a) {
   // A bad mode fails before the models load.
   const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0, a.pointClassifier == "on");
   const bool headingCheck = nets::headingCheckEnabled(a.headingCheck, 0);
+  requireOutputFolder(a.out, "--out");
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
@@ -92,7 +90,11 @@ void runBench(const BenchArgs& a) {
   full.poseSubsets = a.poseSubsets;
   full.inferCode = true;
   full.meshes = true;
+  // Minutes on the full demo set: a line on stderr keeps the wait from looking like a hang.
+  nets::TrainingProgressBar bar("bench frames", static_cast<int>(prefixes.size()), std::cerr);
+  int framesDone = 0;
   for (const std::string& prefix : prefixes) {
+    bar.update(framesDone++);
     RgbdFrame frame = readNocsFrame(prefix, FrameReadOptions{false});
     width = frame.depthMm.cols;
     height = frame.depthMm.rows;
@@ -117,6 +119,7 @@ void runBench(const BenchArgs& a) {
       mesh.push_back(res.timing.meshMs / res.timing.objects);
     }
   }
+  bar.finish();
   const double e2e = median(endToEnd);
   nlohmann::json j = {{"fps_end_to_end", e2e > 0 ? 1000.0 / e2e : 0.0},
                       {"stages_ms",
@@ -144,19 +147,19 @@ void runBench(const BenchArgs& a) {
                       {"frames", prefixes.size()},
                       {"repeats", a.repeats},
                       {"objects_per_frame", static_cast<double>(objects) / prefixes.size()}};
-  std::cout << std::fixed << std::setprecision(2) << "end to end (detector + peaks + pose): " << e2e << " ms = "
-            << j["fps_end_to_end"].get<double>() << " FPS at " << width << "x" << height << ", " << torch::get_num_threads()
-            << " thread(s)\n"
-            << "  detector " << median(det) << " ms, peaks " << median(peaks) << " ms";
-  if (plain.pointCategory.classifier) std::cout << ", point classifier " << median(classifier) << " ms/frame";
-  std::cout << ", pose " << median(posePerObject) << " ms/object (" << a.poseSubsets << " point subset"
+  std::cout << "end to end (detector + peaks + pose): " << duration(e2e) << " = " << rounded(j["fps_end_to_end"].get<double>())
+            << " FPS at " << width << "x" << height << ", " << torch::get_num_threads() << " thread(s)\n"
+            << "  detector " << duration(median(det)) << ", peaks " << duration(median(peaks));
+  if (plain.pointCategory.classifier) std::cout << ", point classifier " << duration(median(classifier)) << "/frame";
+  std::cout << ", pose " << duration(median(posePerObject)) << "/object (" << a.poseSubsets << " point subset"
             << (a.poseSubsets == 1 ? "" : "s") << ")";
-  if (plain.categoryCheck.enabled) std::cout << ", category check " << median(check) << " ms/frame";
-  if (plain.headingCheck.enabled || plain.headingCheck.localEnabled) std::cout << ", heading check " << median(heading) << " ms/frame";
+  if (plain.categoryCheck.enabled) std::cout << ", category check " << duration(median(check)) << "/frame";
+  if (plain.headingCheck.enabled || plain.headingCheck.localEnabled)
+    std::cout << ", heading check " << duration(median(heading)) << "/frame";
   std::cout << "\n";
   if (!a.endToEndOnly)
-    std::cout << "  optional: refinement (" << a.refine << " it.) " << median(refine) << " ms/object, code inference "
-              << median(code) << " ms/object, mesh extraction " << median(mesh) << " ms/object\n";
+    std::cout << "  optional: refinement (" << a.refine << " it.) " << duration(median(refine)) << "/object, code inference "
+              << duration(median(code)) << "/object, mesh extraction " << duration(median(mesh)) << "/object\n";
   if (!a.out.empty()) {
     writeBytesAtomically(a.out, j.dump(2) + "\n");
     std::cout << "written " << a.out << "\n";
@@ -166,7 +169,8 @@ void runBench(const BenchArgs& a) {
 void registerBench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "time the pipeline per stage (median ms) and end to end (FPS)");
-  cmd->add_option("--frames", args->frames, "folder of NOCS-layout frames")->capture_default_str();
+  cmd->add_option("--frames-dir", args->frames, "folder of NOCS-layout frames (or of folders of them)")->capture_default_str();
+  addRenamedOption(cmd, "--frames", "--frames-dir");
   cmd->add_option("--out", args->out, "BENCH.json");
   cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
   cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
@@ -177,6 +181,7 @@ void registerBench(CLI::App& app) {
                "time only the end-to-end runs (no refinement, code inference or meshes)");
   cmd->add_option("--category-check", args->categoryCheck,
                   "auto, on or off: the category check in the end-to-end runs (auto: off, as they do not refine)")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   cmd->add_option("--heading-check", args->headingCheck,
                   "auto, on or off: the heading check in the end-to-end runs (auto: off, as they do not refine)")
@@ -184,12 +189,12 @@ void registerBench(CLI::App& app) {
   cmd->add_option("--point-classifier", args->pointClassifier, "on or off: the point classifier in every run")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  cmd->add_option("--classifier", args->classifier, "point classifier folder")->capture_default_str();
-  cmd->add_option("--detector", args->detector, "detector model folder")->capture_default_str();
-  cmd->add_option("--pose", args->pose, "pose model folder")->capture_default_str();
-  cmd->add_option("--field", args->field, "field model folder")->capture_default_str();
-  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  addClassifierOption(cmd, args->classifier);
+  addDetectorOption(cmd, args->detector);
+  addPoseOption(cmd, args->pose);
+  addFieldOption(cmd, args->field);
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
   cmd->callback([args] { runBench(*args); });
 }
 

@@ -1,18 +1,21 @@
-// `dtf detect --frame PREFIX --out RESULT.json [--model DIR] [--overlay PNG] [--device] [--threads]`:
+// `dtf detect --frame PREFIX --out RESULT.json [--detector DIR] [--overlay PNG] [--device] [--threads]`:
 // runs the RGB-D detector on one NOCS-layout frame (PREFIX_color.png, PREFIX_depth.png, camera
 // from the nearest intrinsics.json) and writes
-//   RESULT.json  {"frame": PREFIX, "model": DIR, "image_size": [w, h], "timing_ms": {...},
+//   RESULT.json  {"frame": PREFIX, "model": DIR, "image_size": [w, h], "timing_ms": {...} (the whole
+//                 run and its parts: see runDetect),
 //                 "objects": [{"category": "mug", "score": 0.91, "center_px": [u, v],
 //                              "code": [v_1 .. v_D], "mask": "RESULT_mask_0.png",
 //                              "mask_pixels": N}, ...]}     (objects in descending score)
 //   RESULT_mask_K.png  beside it, one per object: 8-bit, 255 on the object, 0 elsewhere, the
 //                      frame's size (K is the object's index in "objects").
-// With a pose model (--pose, default assets/pose; off with --no-pose) each object also gets "R",
+// With a pose model (--pose, default the shipped one; off with --no-pose) each object also gets "R",
 // "t", "size" (the `dtf metrics` object format), a refined "code" and "pose_points"
 // (core/nets/pipeline_pose_stage.h); --refine N runs IR, --meshes DIR writes a .glb per object at
 // its pose, --boxes PNG draws predicted (red) and true (green) boxes.
 // Every file is written atomically. Later stages (pose, size, mesh) plug in as DetectionStages
 // (core/nets/detector_stage.h): see makeStages below.
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,8 +23,11 @@
 
 #include "app/cli/command.h"
 #include "app/cli/decoding_options.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/io/frame_prefix.h"
 #include "core/io/frame_warnings.h"
 #include "core/io/nocs_frame_reader.h"
 #include "core/nets/detector_model.h"
@@ -36,10 +42,11 @@ namespace dtf::cli {
 namespace {
 
 struct DetectArgs {
-  std::string frame, out, model = "assets/detector", overlay, device = "cpu";
+  std::string frame, out, model, overlay, device = "cpu";
   int threads = 0;
-  // The pose stage (issue 7): on when the pose model folder exists (or is given).
-  std::string poseModel = "assets/pose", fieldModel = "assets/field/model", meshes, boxes;
+  // The pose stage: on when the pose model folder exists (or is given). Empty model folders are
+  // the shipped ones (shared_options.h).
+  std::string poseModel, fieldModel, meshes, boxes;
   int refine = 0;
   int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   std::optional<double> weakScoreThreshold;  // overrides the detector config's
@@ -47,7 +54,7 @@ struct DetectArgs {
   std::string mugHeading = "auto";
   bool noPose = false;
   std::string categoryCheck = "auto", headingCheck = "auto";
-  std::string pointClassifier = "on", classifierModel = "assets/classifier";
+  std::string pointClassifier = "on", classifierModel;
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
@@ -67,6 +74,7 @@ class OwnedPoseStage : public nets::DetectionStage {
         field_(nets::loadFieldModel(a.fieldModel, device)),
         stage_(pose_, field_, options(a), a.meshes, a.boxes) {}
   std::string name() const override { return stage_.name(); }
+  const nets::PipelineTiming& lastTiming() const { return stage_.lastTiming(); }
   void run(const RgbdFrame& frame, const std::vector<nets::Detection>& detections, nlohmann::json& objects,
            const std::string& resultPath) override {
     stage_.run(frame, detections, objects, resultPath);
@@ -88,8 +96,8 @@ class OwnedPoseStage : public nets::DetectionStage {
   nets::PoseStage stage_;
 };
 
-std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs& a) {
-  std::vector<std::unique_ptr<nets::DetectionStage>> stages;
+std::vector<std::unique_ptr<OwnedPoseStage>> makeStages(const DetectArgs& a) {
+  std::vector<std::unique_ptr<OwnedPoseStage>> stages;
   const bool havePose = std::filesystem::exists(std::filesystem::path(a.poseModel) / "pose_manifest.json");
   if (a.noPose) {
     if (a.refine > 0 || !a.meshes.empty() || !a.boxes.empty())
@@ -106,23 +114,44 @@ std::vector<std::unique_ptr<nets::DetectionStage>> makeStages(const DetectArgs& 
   return stages;
 }
 
-void runDetect(const DetectArgs& a) {
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The printed timing names every part of the run, so that they add up to the whole: loading the
+// models, reading the frame, the detector, the pose stage (its own parts from PipelineTiming),
+// writing the results.
+void runDetect(DetectArgs a) {
+  const auto start = std::chrono::steady_clock::now();
   nets::configureTorchThreads(a.threads);
+  a.frame = framePrefixOf(a.frame);
   for (const std::string& png : {a.overlay, a.boxes})
     if (!png.empty() && std::filesystem::path(png).extension() != ".png")
       throw InputError(png, "must be a .png file name (the picture is a PNG)");
+  requireOutputFolder(a.out, "--out");
+  requireOutputFolder(a.overlay, "--overlay");
+  requireOutputFolder(a.boxes, "--boxes");
   torch::Device device = nets::parseDevice(a.device);
+  auto t0 = std::chrono::steady_clock::now();
   nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
   applyWeakScore(model, a.weakScoreThreshold);
   applyDetectorMirror(model, a.detectorMirror, a.refine);
+  // The later stages' models load before the frame is read, so a bad pose model fails first too.
+  auto stages = makeStages(a);
+  const double loadMs = msSince(t0);
+  t0 = std::chrono::steady_clock::now();
   RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
   for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
   requireDepthReadings(frame);
+  const double readMs = msSince(t0);
   nets::DetectionTiming timing;
+  t0 = std::chrono::steady_clock::now();
   auto dets = model.detect(frame, &timing);
+  const double detectorMs = msSince(t0);
 
   const std::filesystem::path out(a.out);
   const std::string stem = (out.parent_path() / out.stem()).string();
+  t0 = std::chrono::steady_clock::now();
   nlohmann::json objects = nlohmann::json::array();
   for (size_t k = 0; k < dets.size(); ++k) {
     const std::filesystem::path maskFile = stem + "_mask_" + std::to_string(k) + ".png";
@@ -134,21 +163,52 @@ void runDetect(const DetectArgs& a) {
                        {"mask", maskFile.filename().string()},
                        {"mask_pixels", cv::countNonZero(dets[k].mask)}});
   }
-  for (auto& stage : makeStages(a)) stage->run(frame, dets, objects, a.out);
+  double writeMs = msSince(t0);  // the masks, the overlay and RESULT.json
+  t0 = std::chrono::steady_clock::now();
+  for (auto& stage : stages) stage->run(frame, dets, objects, a.out);
+  const double stagesMs = msSince(t0);
   // An object the pose stage had to leave out is said here too, not only in RESULT.json.
   for (size_t k = 0; k < objects.size(); ++k)
     if (objects[k].contains("dropped"))
       std::cerr << "note: " << a.frame << " object " << k << " (" << objects[k]["category"].get<std::string>()
                 << "): no pose, " << objects[k]["dropped"].get<std::string>() << "\n";
+  nlohmann::json timingJson = {{"load_models", loadMs}, {"read_frame", readMs},         {"detector", detectorMs},
+                                {"network", timing.networkMs}, {"decode", timing.decodeMs}, {"pose_stage", stagesMs}};
+  std::string poseParts;
+  if (!stages.empty()) {
+    const nets::PipelineTiming& p = stages.front()->lastTiming();
+    const std::pair<const char*, double> parts[] = {{"point classifier", p.classifierMs}, {"category check", p.categoryMs},
+                                                    {"heading check", p.headingMs},       {"pose", p.poseMs},
+                                                    {"refinement", p.refineMs},           {"code", p.codeMs},
+                                                    {"meshes", p.meshMs}};
+    for (const auto& [name, ms] : parts) {
+      if (ms <= 0) continue;
+      std::string key = name;
+      std::replace(key.begin(), key.end(), ' ', '_');
+      timingJson["pose_stage_parts"][key] = ms;
+      poseParts += (poseParts.empty() ? "" : ", ") + std::string(name) + " " + duration(ms);
+    }
+  }
+  t0 = std::chrono::steady_clock::now();
+  if (!a.overlay.empty()) writePng(a.overlay, nets::drawDetections(frame.colorBgr, dets));
+  writeMs += msSince(t0);
+  // Up to the result file's own write, which cannot hold its own time.
+  timingJson["write"] = writeMs;
+  timingJson["total"] = msSince(start);
+  t0 = std::chrono::steady_clock::now();
   nlohmann::json result = {{"frame", a.frame},
                            {"model", a.model},
                            {"image_size", {frame.colorBgr.cols, frame.colorBgr.rows}},
-                           {"timing_ms", {{"network", timing.networkMs}, {"decode", timing.decodeMs}}},
+                           {"timing_ms", timingJson},
                            {"objects", objects}};
   writeBytesAtomically(out, result.dump(2) + "\n");
-  if (!a.overlay.empty()) writePng(a.overlay, nets::drawDetections(frame.colorBgr, dets));
-  std::cout << dets.size() << " object(s) in " << a.frame << " (" << timing.networkMs + timing.decodeMs
-            << " ms); written " << a.out << "\n";
+  writeMs += msSince(t0);
+  std::cout << dets.size() << " object(s) in " << a.frame << "; written " << a.out << "\n"
+            << duration(msSince(start)) << " in all: loading models " << duration(loadMs) << ", reading the frame "
+            << duration(readMs) << ", detector " << duration(detectorMs);
+  if (!stages.empty())
+    std::cout << ", pose stage " << duration(stagesMs) << (poseParts.empty() ? "" : " (" + poseParts + ")");
+  std::cout << ", writing " << duration(writeMs) << "\n";
 }
 
 void registerDetect(CLI::App& app) {
@@ -157,15 +217,17 @@ void registerDetect(CLI::App& app) {
       "detect",
       "detect objects in one frame: category, score, centre pixel, code and mask per object. Writes RESULT.json "
       "and, beside it, RESULT_mask_K.png (8-bit, 255 = object K of \"objects\", the frame's size)");
-  cmd->add_option("--frame", args->frame, "frame prefix DIR/NNNN (NNNN_color.png, NNNN_depth.png)")->required();
+  cmd->add_option("--frame", args->frame, "frame prefix DIR/NNNN (NNNN_color.png, NNNN_depth.png), or one of its files")
+      ->required();
   cmd->add_option("--out", args->out, "RESULT.json (masks are written beside it)")->required();
-  cmd->add_option("--model", args->model, "detector model folder")->capture_default_str();
+  addDetectorOption(cmd, args->model);
+  addRenamedOption(cmd, "--model", "--detector");
   cmd->add_option("--overlay", args->overlay, "also write a PNG with masks, peaks and categories drawn");
-  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--pose", args->poseModel, "pose model folder (adds R, t, size per object when it exists)")
-      ->capture_default_str();
-  cmd->add_option("--field", args->fieldModel, "field model folder (codes, refinement, meshes)")->capture_default_str();
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
+  addPoseOption(cmd, args->poseModel)
+      ->description("pose model folder (adds R, t, size per object when it exists; default: the shipped one)");
+  addFieldOption(cmd, args->fieldModel, "codes, refinement, meshes: ");
   cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
       ->capture_default_str();
   addWeakScoreOption(cmd, args->weakScoreThreshold);
@@ -177,7 +239,7 @@ void registerDetect(CLI::App& app) {
                   "before the pose (objects it renames keep the detector's in \"detected_category\")")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  cmd->add_option("--classifier", args->classifierModel, "point classifier folder")->capture_default_str();
+  addClassifierOption(cmd, args->classifierModel);
   cmd->add_option("--category-check", args->categoryCheck,
                   "auto (on with --refine when the point classifier is off), on or off: a second opinion on each detection's category from the fit "
                   "of the plausible categories' shapes (about 70 ms per object; objects it renames keep the "

@@ -16,10 +16,13 @@
 
 #include "app/cli/command.h"
 #include "app/cli/decoding_options.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/category.h"
 #include "core/common/error.h"
 #include "core/io/nocs_frame_reader.h"
+#include "core/nets/detector_dataset.h"
 #include "core/nets/detector_evaluation.h"
 #include "core/nets/detector_reference_codes.h"
 #include "core/nets/field_model_io.h"
@@ -33,16 +36,18 @@ namespace dtf::cli {
 namespace {
 
 struct EvalArgs {
-  std::string data, split = "test", stage = "detector", out, detectorModel = "assets/detector", field, device = "cpu";
+  // Empty model folders are the shipped ones (shared_options.h); an empty --field means no
+  // reference codes in stage detector and the shipped field in stage pipeline.
+  std::string data, split = "test", stage = "detector", out, detectorModel, field, device = "cpu";
   int threads = 0, maxFrames = 0;
-  // The full pipeline (issue 7).
-  std::string poseModel = "assets/pose", masks = "detector";
+  // The full pipeline.
+  std::string poseModel, masks = "detector";
   int refine = 0;
   int poseSubsets = nets::PipelineOptions{}.poseSubsets;
   int refineSteps = nets::SdfAlignmentOptions{}.steps, refinePoints = nets::SdfAlignmentOptions{}.maxPoints;
   std::string refineScale = nets::SdfAlignmentOptions{}.optimiseScale ? "on" : "off";
   bool noChamfer = false;
-  std::string pointClassifier = "on", classifierModel = "assets/classifier";
+  std::string pointClassifier = "on", classifierModel;
   float pointClassifierProbability = nets::PointCategoryOptions{}.minProbability;
   std::string pointClassifierScores = "on";
   std::string categoryCheck = "auto";
@@ -64,11 +69,30 @@ nets::DetectorModel loadDetector(const EvalArgs& a, torch::Device device) {
   return model;
 }
 
+// The reference codes of instances the field was not trained on are fitted to their SDF samples,
+// which `dtf synth` writes only with --sdf-samples: without them the code error would quietly
+// leave those instances out.
+void requireSamplesOfUnseenInstances(const EvalArgs& a) {
+  const auto dir = std::filesystem::path(a.data) / "instances" / a.split;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return;
+  const nets::FieldCodeTable trained = nets::readFieldCodeTable(a.field);
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().extension() != ".ply") continue;
+    const std::string name = entry.path().stem().string();
+    const auto samples = dir / (name + ".sdf");
+    if (!trained.find(name) && !std::filesystem::exists(samples, ec))
+      throw InputError(samples.string(), "not found: --field fits the codes of instances it was not trained on to their SDF "
+                                         "samples (write them with dtf synth --sdf-samples, or drop --field)");
+  }
+}
+
 nlohmann::json evalDetectorStage(const EvalArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorModel model = loadDetector(a, device);
   std::unique_ptr<nets::FieldCodeTable> codes;
   if (!a.field.empty()) {
+    requireSamplesOfUnseenInstances(a);
     std::cout << "reference codes from " << a.field << " ...\n";
     const std::filesystem::path out(a.out);
     codes = std::make_unique<nets::FieldCodeTable>(nets::referenceCodesForSplit(
@@ -77,7 +101,7 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
   const auto sceneDir = std::filesystem::path(a.data) / "scenes" / a.split;
   std::unique_ptr<nets::TrainingProgressBar> bar;
   auto eval = nets::evaluateDetector(model, sceneDir, codes.get(), a.maxFrames, [&](int done, int total) {
-    if (!bar) bar = std::make_unique<nets::TrainingProgressBar>("eval detector", total, std::cout);
+    if (!bar) bar = std::make_unique<nets::TrainingProgressBar>("eval detector", total, std::cerr);
     bar->update(done);
   });
   if (bar) bar->finish();
@@ -99,9 +123,15 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
     const auto& c = eval.categories[i];
     std::cout << std::left << std::setw(8) << categoryName(kCategories[i]) << std::right << std::setw(9)
               << c.groundTruths << std::setw(6) << c.hits << std::setw(15) << c.missedAsOtherCategory << std::setw(12)
-              << c.detections << std::setw(7) << c.ap << "\n";
+              << c.detections << std::setw(7);
+    if (c.groundTruths) std::cout << c.ap << "\n";
+    else std::cout << "-" << "\n";  // no ground truth: left out of the mean
   }
-  std::cout << "mean AP " << j["mean"]["ap"].get<double>() << ", " << eval.msPerFrame << " ms/frame over "
+  const nlohmann::json& meanAp = j["mean"]["ap"];
+  std::cout << "mean AP ";
+  if (meanAp.is_null()) std::cout << "- (no ground truth)";
+  else std::cout << meanAp.get<double>() << " over the categories with ground truth";
+  std::cout << ", " << duration(eval.msPerFrame) << "/frame over "
             << eval.frames << " frames\n";
   return j;
 }
@@ -111,7 +141,7 @@ nlohmann::json evalDetectorStage(const EvalArgs& a) {
 nlohmann::json evalPipelineStage(const EvalArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   if (a.masks != "detector" && a.masks != "gt") throw InputError("--masks", "must be detector or gt, got '" + a.masks + "'");
-  const std::string fieldDir = a.field.empty() ? "assets/field/model" : a.field;
+  const std::string fieldDir = a.field.empty() ? shippedAssetPath("field/model") : a.field;
   nets::FieldModel field = nets::loadFieldModel(fieldDir, device);
   nets::PoseNetwork pose = nets::loadPoseModel(a.poseModel, device);
   std::unique_ptr<nets::DetectorModel> detector;
@@ -142,7 +172,7 @@ nlohmann::json evalPipelineStage(const EvalArgs& a) {
   o.maxFrames = a.maxFrames;
   std::unique_ptr<nets::TrainingProgressBar> bar;
   nets::PipelineEvaluation ev = nets::evaluatePipeline(detector.get(), pose, field, a.data, a.split, o, [&](int done, int total) {
-    if (!bar) bar = std::make_unique<nets::TrainingProgressBar>("eval pipeline", total, std::cout);
+    if (!bar) bar = std::make_unique<nets::TrainingProgressBar>("eval pipeline", total, std::cerr);
     bar->update(done);
   });
   if (bar) bar->finish();
@@ -212,6 +242,7 @@ void runEval(const EvalArgs& a) {
     throw InputError("--stage", "unknown stage '" + a.stage + "' (known: " + known + ")");
   }
   // Checked before the run, not after minutes of it.
+  requireOutputFolder(a.out, "--out");
   if (!a.objectsDir.empty() && std::filesystem::exists(a.objectsDir) && !std::filesystem::is_directory(a.objectsDir))
     throw InputError(a.objectsDir, "is a file: --objects needs a folder for gt.json and pred.json");
   // An empty split would print a table "over 0 frames" and exit 0: say what is missing instead.
@@ -223,6 +254,36 @@ void runEval(const EvalArgs& a) {
   std::cout << "written " << a.out << "\n";
 }
 
+// Options that only one kind of run reads, so that giving them to another fails instead of being
+// ignored: the pipeline's options under stage detector (the default stage), and the detector's
+// under --masks gt, whose ground-truth masks and categories replace the detector and the point
+// classifier.
+void rejectOptionsOutsideTheirStage(const CLI::App& cmd, const EvalArgs& a) {
+  auto given = [&](std::initializer_list<const char*> names) {
+    std::string list;
+    for (const char* name : names)
+      if (cmd.get_option(name)->count() > 0) list += (list.empty() ? "" : ", ") + std::string(name);
+    return list;
+  };
+  if (a.stage == "detector") {
+    const std::string list =
+        given({"--pose", "--refine", "--pose-subsets", "--refine-scale", "--refine-steps", "--refine-points", "--masks",
+               "--objects", "--no-chamfer", "--point-classifier", "--classifier", "--point-classifier-probability",
+               "--point-classifier-scores", "--mug-heading", "--category-check", "--category-switch-ratio",
+               "--category-min-score", "--heading-check", "--heading-switch-ratio", "--heading-coarse",
+               "--heading-fine-rounds", "--heading-points", "--heading-translation-steps"});
+    if (!list.empty())
+      throw InputError("--stage detector", "does not read " + list + ": they apply to --stage pipeline (add it, or drop them)");
+  }
+  if (a.stage == "pipeline" && a.masks == "gt") {
+    const std::string list = given({"--detector", "--weak-score-threshold", "--detector-mirror", "--point-classifier",
+                                    "--classifier", "--point-classifier-probability", "--point-classifier-scores"});
+    if (!list.empty())
+      throw InputError("--masks gt", "does not read " + list +
+                                         ": the ground-truth masks and categories replace the detector and the point classifier");
+  }
+}
+
 void registerEval(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand("eval", "evaluate a stage of the method on a data set split");
@@ -230,10 +291,12 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--split", args->split, "scene split")->capture_default_str();
   cmd->add_option("--stage", args->stage, "what to evaluate: detector, or pipeline (the whole method)")->capture_default_str();
   cmd->add_option("--out", args->out, "result JSON")->required();
-  cmd->add_option("--detector", args->detectorModel, "detector model folder")->capture_default_str();
-  cmd->add_option("--field", args->field, "field model folder (reference codes for the code error)");
+  addDetectorOption(cmd, args->detectorModel);
+  cmd->add_option("--field", args->field,
+                  "field model folder: stage detector, reference codes for the code error (none when not given); "
+                  "stage pipeline, the shapes (default: the shipped one)");
   cmd->add_option("--max-frames", args->maxFrames, "evaluate only the first N frames (0 = all)")->capture_default_str();
-  cmd->add_option("--pose", args->poseModel, "pose model folder (stage pipeline)")->capture_default_str();
+  addPoseOption(cmd, args->poseModel, "stage pipeline: ");
   cmd->add_option("--refine", args->refine, "IR refinement iterations (stage pipeline)")->capture_default_str();
   addPoseSubsetsOption(cmd, args->poseSubsets, "stage pipeline: ");
   cmd->add_option("--refine-scale", args->refineScale,
@@ -256,8 +319,7 @@ void registerEval(CLI::App& app) {
                   "(off with --masks gt, which carry the true categories)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  cmd->add_option("--classifier", args->classifierModel, "stage pipeline: point classifier folder")
-      ->capture_default_str();
+  addClassifierOption(cmd, args->classifierModel, "stage pipeline: ");
   cmd->add_option("--point-classifier-probability", args->pointClassifierProbability,
                   "stage pipeline: rename a detection when the classifier gives another category at least this")
       ->check(CLI::Range(0.0, 1.0))
@@ -272,6 +334,7 @@ void registerEval(CLI::App& app) {
   cmd->add_option("--category-check", args->categoryCheck,
                   "stage pipeline: auto (on with --refine when the point classifier is off), on or off: a second opinion on the detector's category "
                   "from the fit of each plausible category's shapes to the points")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   cmd->add_option("--category-switch-ratio", args->categorySwitchRatio,
                   "stage pipeline: switch when another category's fit residual is below this times the detector's")
@@ -302,9 +365,12 @@ void registerEval(CLI::App& app) {
                   "stage pipeline: Gauss-Newton steps of the shape's position at each heading")
       ->check(CLI::Range(0, 10))
       ->capture_default_str();
-  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
-  cmd->callback([args] { runEval(*args); });
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
+  cmd->callback([args, cmd] {
+    rejectOptionsOutsideTheirStage(*cmd, *args);
+    runEval(*args);
+  });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 //   export      the weights in the plain .dtfw format (core/nets/field_weights_format.md)
 //   bench-mesh  mesh extraction time at 64^3 and 128^3, dense vs sparse, in one run
 //   pictures    templates, reconstructions beside the truth, an interpolation strip (PNG)
+//   thin-parts  do reconstructions keep the truth's thin walls, lids and handles? -> JSON and a table
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +17,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/cli/command.h"
+#include "core/common/median.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json_file.h"
@@ -30,6 +34,7 @@
 #include "core/nets/field_query.h"
 #include "core/nets/field_shape_benchmark.h"
 #include "core/nets/field_snapshot.h"
+#include "core/nets/field_thin_parts.h"
 #include "core/nets/field_weights_export.h"
 #include "core/nets/torch_runtime.h"
 #include "core/nets/training_progress_bar.h"
@@ -39,8 +44,14 @@ namespace {
 
 struct FieldArgs {
   std::string model, category, instance, code, interpolate, out, points, data, split = "test", from = "sdf";
-  std::string device = "cpu", viewDir, outDir = "screenshots", pair;
+  std::vector<std::string> dataDirs;  // pictures and thin-parts: one data set per seed
+  std::string device = "cpu", viewDir, outDir, pair;
   int resolution = 64, threads = 0, maxPerCategory = 0, repeats = 3;
+  // Meshes a user looks at: at 64^3 the field's mug walls and laptop lids (about one 64^3 cell
+  // thick) fall between grid points and show as slats; 128^3 resolves them (`dtf field
+  // thin-parts`, assets/field/COMMAND.md).
+  // `field eval` keeps 64^3, its protocol.
+  int viewResolution = 128;
   std::vector<int> benchResolutions = {32, 64, 128};
   float t = 0.5f;
   bool dense = false;
@@ -113,12 +124,12 @@ void runMesh(const FieldArgs& a) {
   nets::FieldCode code = chooseCode(model, a);
   MarchingCubesStats stats;
   auto t0 = std::chrono::steady_clock::now();
-  TriangleMesh mesh = nets::extractFieldMesh(model, code, {a.resolution, !a.dense}, device, &stats);
+  TriangleMesh mesh = nets::extractFieldMesh(model, code, {a.viewResolution, !a.dense}, device, &stats);
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (mesh.empty()) throw InputError(a.out, "the field's zero level set is empty for this code");
   writeMesh(a.out, mesh);
   std::cout << "wrote " << a.out << ": " << mesh.vertices.size() << " vertices, " << mesh.triangles.size()
-            << " triangles (" << a.resolution << "^3 " << (a.dense ? "dense" : "sparse") << ", " << stats.fieldEvaluations
+            << " triangles (" << a.viewResolution << "^3 " << (a.dense ? "dense" : "sparse") << ", " << stats.fieldEvaluations
             << " field evaluations, " << std::fixed << std::setprecision(1) << ms << " ms)\n";
 }
 
@@ -138,15 +149,21 @@ void runFit(const FieldArgs& a) {
     dir = d.normalized();
   }
   nets::CodeFitData data = nets::fitDataFromObservedPoints(cloud.vertices, dir);
-  nets::CodeFitResult r = a.category.empty()
-                              ? nets::fitCodeAnyCategory(model, nets::FitTarget::DeformationCode, data, device)
-                              : nets::fitCode(model, parseCategory(a.category), nets::FitTarget::DeformationCode, data, device);
+  const int steps = model.net->config.inferenceSteps * (a.category.empty() ? static_cast<int>(kCategories.size()) : 1);
+  nets::TrainingProgressBar bar(a.category.empty() ? "fit (all six categories)" : "fit", steps, std::cout);
+  bar.update(0);
+  const nets::CodeFitProgress progress = [&](int done, int) { bar.update(done); };
+  nets::CodeFitResult r =
+      a.category.empty()
+          ? nets::fitCodeAnyCategory(model, nets::FitTarget::DeformationCode, data, device, 1, progress)
+          : nets::fitCode(model, parseCategory(a.category), nets::FitTarget::DeformationCode, data, device, 1, progress);
+  bar.finish();
   nlohmann::json j = nets::fieldCodeToJson(r.code);
   j["fit"] = {{"points", cloud.vertices.size()}, {"steps", r.steps}, {"final_loss", r.finalLoss}, {"milliseconds", r.milliseconds}};
   writeBytesAtomically(a.out, j.dump(1) + "\n");
   std::cout << "fitted a " << categoryName(r.code.category) << " code to " << cloud.vertices.size() << " points in "
-            << r.steps << " steps, " << std::fixed << std::setprecision(0) << r.milliseconds << " ms (loss "
-            << std::setprecision(5) << r.finalLoss << "); wrote " << a.out << "\n";
+            << r.steps << " steps" << (a.category.empty() ? " per category, " : ", ") << duration(r.milliseconds)
+            << " (loss " << rounded(r.finalLoss) << "); wrote " << a.out << "\n";
 }
 
 void runEval(const FieldArgs& a) {
@@ -169,20 +186,15 @@ void runEval(const FieldArgs& a) {
   result["data"] = a.data;
   result["split"] = a.split;
   writeBytesAtomically(a.out, result.dump(1) + "\n");
-  std::cout << nets::shapeBenchmarkTable(result) << "fit ms per instance: deepsdf "
-            << result["timing_ms"]["fit_deepsdf_mean"].get<double>() << ", field "
-            << result["timing_ms"]["fit_field_mean"].get<double>() << "; wrote " << a.out << "\n";
+  std::cout << nets::shapeBenchmarkTable(result) << "fit per instance: deepsdf "
+            << duration(result["timing_ms"]["fit_deepsdf_mean"].get<double>()) << ", field "
+            << duration(result["timing_ms"]["fit_field_mean"].get<double>()) << "; wrote " << a.out << "\n";
 }
 
 void runExport(const FieldArgs& a) {
   nets::FieldModel model = nets::loadFieldModel(a.model);
   nets::exportFieldWeights(model, a.out);
   std::cout << "wrote " << a.out << " (" << std::filesystem::file_size(a.out) << " bytes)\n";
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 // Both evaluators on the same shape in one run: libtorch (the training code's forward pass) and
@@ -281,28 +293,60 @@ void runPictures(const FieldArgs& a) {
   const int size = 256;
   const Eigen::Vector3f fieldColor(0.85f, 0.55f, 0.25f), truthColor(0.6f, 0.6f, 0.6f), templColor(0.3f, 0.7f, 0.3f);
   std::filesystem::create_directories(a.outDir);
-  nets::FieldMeshOptions mo{a.resolution, true};
+  nets::FieldMeshOptions mo{a.viewResolution, true};
   std::vector<cv::Mat> row;
-  for (Category c : kCategories)
+  nets::TrainingProgressBar templateBar("templates", static_cast<int>(kCategories.size()), std::cout);
+  templateBar.update(0);
+  for (Category c : kCategories) {
     row.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, nets::categoryTemplateCode(model, c), mo, device), size, templColor),
                            "template " + categoryName(c)));
+    templateBar.update(static_cast<int>(row.size()));
+  }
+  templateBar.finish();
   cv::Mat strip;
   cv::hconcat(row, strip);
   writePng(std::filesystem::path(a.outDir) / "field_templates.png", strip);
-  // Reconstructions of unseen test instances (code fitted from their SDF samples) over the truth.
-  std::vector<cv::Mat> top, bottom;
-  for (auto& s : nets::loadFieldShapes(a.data, a.split, 1)) {
-    TriangleMesh truth = readTriangleMesh(std::filesystem::path(a.data) / "instances" / a.split / (s.name + ".ply"));
-    nets::CodeFitResult fit = nets::fitCode(model, s.category, nets::FitTarget::DeformationCode,
-                                            nets::fitDataFromSdfSamples(s.samples), device);
-    top.push_back(labelled(nets::snapshotMesh(truth, size, truthColor), "truth " + s.name));
-    bottom.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, fit.code, mo, device), size, fieldColor),
-                              "field fit"));
+  // Reconstructions of unseen test instances (code fitted from their SDF samples) over the truth:
+  // the first instance per category of each data set, a truth row and a fit row per data set
+  // (one set per seed: a seed that happens to be kind to thin parts does not hide the others).
+  std::vector<std::pair<std::string, std::vector<nets::FieldShape>>> sets;
+  int toFit = 0;
+  size_t columns = 0;
+  for (const std::string& dir : a.dataDirs) {
+    sets.emplace_back(std::filesystem::path(dir).filename().string(), nets::loadFieldShapes(dir, a.split, 1));
+    if (sets.back().first.empty()) sets.back().first = std::filesystem::path(dir).parent_path().filename().string();
+    toFit += static_cast<int>(sets.back().second.size());
+    columns = std::max(columns, sets.back().second.size());
   }
-  cv::Mat t, b, grid;
-  cv::hconcat(top, t);
-  cv::hconcat(bottom, b);
-  cv::vconcat(std::vector<cv::Mat>{t, b}, grid);
+  nets::TrainingProgressBar fitBar("reconstructions (fit + mesh)", toFit, std::cout);
+  fitBar.update(0);
+  int fitted = 0;
+  std::vector<cv::Mat> rows;
+  for (size_t d = 0; d < sets.size(); ++d) {
+    std::vector<cv::Mat> top, bottom;
+    for (auto& s : sets[d].second) {
+      TriangleMesh truth = readTriangleMesh(std::filesystem::path(a.dataDirs[d]) / "instances" / a.split / (s.name + ".ply"));
+      nets::CodeFitResult fit = nets::fitCode(model, s.category, nets::FitTarget::DeformationCode,
+                                              nets::fitDataFromSdfSamples(s.samples), device);
+      top.push_back(labelled(nets::snapshotMesh(truth, size, truthColor), "truth " + s.name + ", " + sets[d].first));
+      bottom.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, fit.code, mo, device), size, fieldColor),
+                                "field fit"));
+      fitBar.update(++fitted);
+    }
+    // Data sets with fewer categories are padded with white, so the rows line up.
+    while (top.size() < columns) {
+      top.push_back(cv::Mat(size, size, CV_8UC3, cv::Scalar(255, 255, 255)));
+      bottom.push_back(top.back().clone());
+    }
+    cv::Mat t, b;
+    cv::hconcat(top, t);
+    cv::hconcat(bottom, b);
+    rows.push_back(t);
+    rows.push_back(b);
+  }
+  fitBar.finish();
+  cv::Mat grid;
+  cv::vconcat(rows, grid);
   writePng(std::filesystem::path(a.outDir) / "field_reconstructions.png", grid);
   // Interpolation between two training instances (default: the first two mugs).
   std::vector<int> ends;
@@ -319,15 +363,57 @@ void runPictures(const FieldArgs& a) {
   }
   if (ends.size() < 2) throw InputError(a.model, "need two instances to interpolate (--pair A,B)");
   std::vector<cv::Mat> steps;
+  nets::TrainingProgressBar blendBar("interpolation", 6, std::cout);
+  blendBar.update(0);
   for (int k = 0; k <= 5; ++k) {
     float tk = k / 5.f;
     nets::FieldCode code = nets::interpolateCodes(nets::instanceFieldCode(model, ends[0]), nets::instanceFieldCode(model, ends[1]), tk);
     char label[32];
     std::snprintf(label, sizeof label, "t = %.1f", tk);
     steps.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, code, mo, device), size, fieldColor), label));
+    blendBar.update(k + 1);
   }
+  blendBar.finish();
   cv::hconcat(steps, strip);
   writePng(std::filesystem::path(a.outDir) / "field_interpolation.png", strip);
+}
+
+// `dtf field thin-parts`: the options beyond FieldArgs'.
+struct ThinPartsArgs {
+  std::vector<std::string> modes = {"sparse"};
+  std::vector<int> resolutions = {128};
+  nets::ThinPartsOptions options;
+};
+
+void runThinParts(const FieldArgs& a, ThinPartsArgs& t) {
+  torch::Device device = nets::parseDevice(a.device);
+  nets::FieldModel model = nets::loadFieldModel(a.model, device);
+  nets::ThinPartsOptions& o = t.options;
+  o.device = device;
+  o.extractions.clear();
+  for (const std::string& mode : t.modes)
+    for (int res : t.resolutions) {
+      if ((mode != "dense") && res % 8 != 0)
+        throw InputError("--res", std::to_string(res) + " is not a multiple of 8 (the sparse hierarchy's coarsest level)");
+      o.extractions.push_back(nets::thinPartsExtraction(mode, res));
+      o.extractions.back().mesh.threads = std::max(1, a.threads);
+    }
+  std::vector<nets::ThinPartsInstance> instances;
+  for (const std::string& dir : a.dataDirs)
+    for (auto& i : nets::loadThinPartsInstances(dir, a.split, a.maxPerCategory)) instances.push_back(std::move(i));
+  nets::TrainingProgressBar bar("thin parts (fit, mesh, measure)", static_cast<int>(instances.size()), std::cout);
+  bar.update(0);
+  o.progress = [&](int done, int) { bar.update(done); };
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json result = nets::runThinPartsBenchmark(model, instances, o);
+  bar.finish();
+  result["model"] = a.model;
+  result["data"] = a.dataDirs;
+  result["split"] = a.split;
+  writeBytesAtomically(a.out, result.dump(1) + "\n");
+  std::cout << nets::thinPartsTable(result) << "\n" << instances.size() << " instances in "
+            << duration(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count())
+            << "; wrote " << a.out << "\n";
 }
 
 void registerField(CLI::App& app) {
@@ -335,10 +421,14 @@ void registerField(CLI::App& app) {
   CLI::App* field = app.add_subcommand("field", "use a trained deformable template field");
   field->require_subcommand(1);
   auto common = [&](CLI::App* c) {
-    c->add_option("--model", a->model, "model folder (manifest.json, field.pt)")->required();
-    c->add_option("--device", a->device, "cpu or cuda[:N]");
-    c->add_option("--threads", a->threads, "torch threads (0 = all cores)");
-    c->parse_complete_callback([a] { nets::configureTorchThreads(a->threads); });
+    addFieldOption(c, a->model);
+    addRenamedOption(c, "--model", "--field");
+    addDeviceOption(c, a->device);
+    addThreadsOption(c, a->threads);
+    c->parse_complete_callback([a] {
+      nets::configureTorchThreads(a->threads);
+      requireOutputFolder(a->out, "--out");  // before the work, not after it
+    });
   };
   CLI::App* mesh = field->add_subcommand("mesh", "marching cubes of a template, an instance or a code");
   common(mesh);
@@ -346,8 +436,14 @@ void registerField(CLI::App& app) {
   mesh->add_option("--instance", a->instance, "a training instance's code");
   mesh->add_option("--code", a->code, "a code JSON from `dtf field fit`");
   mesh->add_option("--interpolate", a->interpolate, "blend towards this training instance");
-  mesh->add_option("--t", a->t, "blend weight 0..1 for --interpolate")->check(CLI::Range(0.0, 1.0));
-  mesh->add_option("--res", a->resolution, "cells per axis (8 * 2^k for the sparse hierarchy)")->check(CLI::Range(2, 1024));
+  mesh->add_option("--t", a->t, "blend weight 0..1 for --interpolate")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  // Any resolution gives the exact mesh; the sparse hierarchy halves it while it stays even and
+  // at least 8 per axis, so 8 * 2^k skips the most field evaluations.
+  mesh->add_option("--res", a->viewResolution,
+                   "cells per axis (sparse is fastest at 8 * 2^k such as 64 or 128: it halves the grid while even; "
+                   "an odd one evaluates every point, like --dense)")
+      ->check(CLI::Range(2, 1024))
+      ->capture_default_str();
   mesh->add_flag("--dense", a->dense, "dense marching cubes instead of sparse");
   mesh->add_option("--out", a->out, "mesh file (.glb, .gltf, .ply, .obj)")->required();
   mesh->callback([a] { runMesh(*a); });
@@ -363,10 +459,15 @@ void registerField(CLI::App& app) {
   CLI::App* eval = field->add_subcommand("eval", "shape benchmark on unseen instances -> FIELD.json");
   common(eval);
   eval->add_option("--data", a->data, "data set folder")->required();
-  eval->add_option("--split", a->split, "instance split");
-  eval->add_option("--from", a->from, "fit codes from full SDF samples or a partial view")->check(CLI::IsMember({"sdf", "partial"}));
-  eval->add_option("--res", a->resolution, "marching-cubes resolution of the reconstructions")->check(CLI::Range(2, 1024));
-  eval->add_option("--max-per-category", a->maxPerCategory, "at most N instances per category (0 = all)");
+  eval->add_option("--split", a->split, "instance split")->capture_default_str();
+  eval->add_option("--from", a->from, "fit codes from full SDF samples or a partial view")
+      ->check(CLI::IsMember({"sdf", "partial"}))
+      ->capture_default_str();
+  eval->add_option("--res", a->resolution, "marching-cubes resolution of the reconstructions")
+      ->check(CLI::Range(2, 1024))
+      ->capture_default_str();
+  eval->add_option("--max-per-category", a->maxPerCategory, "at most N instances per category (0 = all)")
+      ->capture_default_str();
   eval->add_option("--out", a->out, "FIELD.json")->required();
   eval->callback([a] { runEval(*a); });
 
@@ -378,19 +479,53 @@ void registerField(CLI::App& app) {
   CLI::App* bench = field->add_subcommand("bench-mesh", "time mesh extraction, 64^3 and 128^3, dense vs sparse");
   common(bench);
   bench->add_option("--category", a->category, "which category's first instance (default mug)");
-  bench->add_option("--repeats", a->repeats, "runs per setting (the median is reported)");
+  bench->add_option("--repeats", a->repeats, "runs per setting (the median is reported)")->capture_default_str();
   bench->add_option("--resolutions", a->benchResolutions, "grid resolutions to time (default 32 64 128)")
       ->check(CLI::Range(2, 512));
   bench->callback([a] { runBenchMesh(*a); });
 
   CLI::App* pics = field->add_subcommand("pictures", "templates, reconstructions, interpolation strip (PNG)");
   common(pics);
-  pics->add_option("--data", a->data, "data set folder (reconstructions of its --split)")->required();
-  pics->add_option("--split", a->split, "instance split for the reconstructions");
-  pics->add_option("--res", a->resolution, "marching-cubes resolution")->check(CLI::Range(2, 1024));
+  pics->add_option("--data", a->dataDirs, "data set folder(s) (reconstructions of their --split; one row pair each)")->required();
+  pics->add_option("--split", a->split, "instance split for the reconstructions")->capture_default_str();
+  pics->add_option("--res", a->viewResolution, "marching-cubes resolution")->check(CLI::Range(2, 1024))->capture_default_str();
   pics->add_option("--pair", a->pair, "A,B: training instances to interpolate (default: the first two mugs)");
-  pics->add_option("--out-dir", a->outDir, "folder for the PNGs");
+  // No default: the shipped pictures are tracked files in screenshots/, not to be overwritten by a trial run.
+  pics->add_option("--out", a->outDir, "folder for the PNGs (created when missing)")->required();
+  addRenamedOption(pics, "--out-dir", "--out");
   pics->callback([a] { runPictures(*a); });
+
+  auto thin = std::make_shared<ThinPartsArgs>();
+  CLI::App* parts = field->add_subcommand(
+      "thin-parts", "do reconstructions keep the truth's thin walls, lids and handles? (pieces, coverage) -> JSON");
+  common(parts);
+  parts->add_option("--data", a->dataDirs, "data set folder(s), e.g. one per seed (instances/index.json)")->required();
+  parts->add_option("--split", a->split, "instance split")->capture_default_str();
+  parts->add_option("--max-per-category", a->maxPerCategory, "at most N instances per category and data set (0 = all)")
+      ->capture_default_str();
+  parts->add_option("--extract", thin->modes, "extraction(s): sparse, dense, walk (surface walk), walk+grid (the viewer's)")
+      ->check(CLI::IsMember({"sparse", "dense", "walk", "walk+grid"}))
+      ->capture_default_str();
+  parts->add_option("--res", thin->resolutions, "marching-cubes resolution(s), each measured with every --extract")
+      ->check(CLI::Range(8, 512))
+      ->capture_default_str();
+  parts->add_option("--thin-mm", thin->options.measure.thinMm, "thin structure: local thickness under this (metric mm)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  parts->add_option("--within-mm", thin->options.measure.withinMm, "covered: truth surface this close to the reconstruction")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  parts->add_option("--samples", thin->options.measure.surfaceSamples, "truth surface samples per instance")
+      ->check(CLI::Range(100, 10000000))
+      ->capture_default_str();
+  parts->add_option("--codes", thin->options.codes, "fit (from the SDF samples) or trained (training instances' own codes)")
+      ->check(CLI::IsMember({"fit", "trained"}))
+      ->capture_default_str();
+  parts->add_option("--fit-steps", thin->options.fitSteps, "code-fit steps (0 = the model's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  parts->add_option("--out", a->out, "result JSON")->required();
+  parts->callback([a, thin] { runThinParts(*a, *thin); });
 }
 
 }  // namespace

@@ -19,6 +19,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // `dtf`, `dtf train`, `dtf field` alone: the help of the command that needs a subcommand, not
+    // only "a subcommand is required".
+    CLI::App* deepest = &app;
+    while (!deepest->get_subcommands().empty()) deepest = deepest->get_subcommands().front();
+    if (dynamic_cast<const CLI::RequiredError*>(&e) && deepest->get_require_subcommand_min() > 0 &&
+        deepest->get_subcommands().empty()) {
+      std::cout << deepest->help();
+      return 1;
+    }
     return app.exit(e);
   } catch (const dtf::InputError& e) {
     std::cerr << "dtf: error: " << e.what() << "\n";

@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "app/cli/command.h"
+#include "app/cli/shared_options.h"
 #include "core/common/error.h"
+#include "core/common/same_file.h"
 #include "core/eval/eval_file.h"
 #include "core/eval/metrics_report.h"
 
@@ -19,6 +21,9 @@ struct MetricsOptions {
 void runMetrics(const MetricsOptions& o) {
   const auto mode = iouModeFromName(o.iou);
   if (!mode) throw InputError("--iou", "unknown IoU mode \"" + o.iou + "\" (exact, aabb, nocs)");
+  requireOutputIsNotInput(o.out, "--out", o.pred, "--pred");
+  requireOutputIsNotInput(o.out, "--out", o.gt, "--gt");
+  requireOutputFolder(o.out, "--out");
   const auto truths = readEvalFile(o.gt, EvalFileKind::GroundTruth);
   const auto predictions = readEvalFile(o.pred, EvalFileKind::Prediction);
   const NocsMetrics metrics = evaluateNocs(truths, predictions, *mode);
@@ -39,7 +44,8 @@ void registerMetrics(CLI::App& app) {
   cmd->add_option("--gt", options->gt, "ground-truth objects JSON")->required();
   cmd->add_option("--pred", options->pred, "predicted objects JSON (with scores)")->required();
   cmd->add_option("--iou", options->iou, "3D IoU: exact (true overlap), aabb (fixed NOCS), nocs (as published)")
-      ->check(CLI::IsMember({"exact", "aabb", "nocs"}));
+      ->check(CLI::IsMember({"exact", "aabb", "nocs"}))
+      ->capture_default_str();
   cmd->add_option("--out", options->out, "write the metrics JSON here (atomically)");
   cmd->callback([options] { runMetrics(*options); });
 }

@@ -7,9 +7,11 @@
 #include <chrono>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
+#include <thread>
 
 #include "app/cli/command.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/data/instance_set.h"
@@ -33,7 +35,23 @@ struct SynthArgs {
   // The instances' shapes have their own seed so that new layouts can be made of the instances a
   // field was trained on (whose codes supervise the detector): -1 means the same as `seed`.
   std::int64_t instanceSeed = -1;
+  bool sdfSamples = false;  // the frames need only the meshes (see --sdf-samples)
 };
+
+// Bytes of the regular files in `dir` whose names end with `suffix` (not recursive).
+std::uintmax_t bytesOf(const std::filesystem::path& dir, const std::string& suffix) {
+  std::uintmax_t total = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file(ec) && name.size() >= suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      total += entry.file_size(ec);
+  }
+  return total;
+}
+
+std::string megabytes(std::uintmax_t bytes) { return rounded(bytes / 1e6) + " MB"; }
 
 void runSynth(const SynthArgs& a) {
   if (a.out.empty()) throw InputError("--out", "the data set folder is required");
@@ -47,12 +65,15 @@ void runSynth(const SynthArgs& a) {
   const Split instanceSplit = *split == Split::Test ? Split::Test : Split::Train;
 
   std::cout << "instances (" << splitName(instanceSplit) << ", " << a.perCategory << " per category)\n";
-  nets::TrainingProgressBar instanceBar("instances", a.perCategory * kNumCategories, std::cout);
+  nets::TrainingProgressBar instanceBar("instances", a.perCategory * kNumCategories, std::cerr);
   InstanceSetOptions instanceOptions;
-  instanceOptions.threads = std::max(1, a.threads == 0 ? 2 : a.threads);
+  // 0: every core for the instances, which run alone, and cores - 1 for the frames' workers
+  // (render::SceneSynthOptions), which run beside the renderer's thread.
+  instanceOptions.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   instanceOptions.mesh.resolution = a.meshResolution;
   instanceOptions.samples.volumeSamples = a.sdfVolumeSamples;
   instanceOptions.samples.surfaceSamples = a.sdfSurfaceSamples;
+  instanceOptions.sdfSamples = a.sdfSamples;
   const auto ids = writeInstanceSet(a.out, instanceSplit, InstanceCounts::same(a.perCategory), instanceSeed, instanceOptions,
                                     [&](int done, int, const std::string& name) { instanceBar.update(done, name); });
   instanceBar.finish();
@@ -72,20 +93,28 @@ void runSynth(const SynthArgs& a) {
   o.workerThreads = a.threads;
   std::cout << "scenes: " << a.scenes << " x " << a.views << " views, style " << a.style << ", "
             << context->description() << "\n";
-  nets::TrainingProgressBar bar("frames", a.scenes * a.views, std::cout);
+  nets::TrainingProgressBar bar("frames", a.scenes * a.views, std::cerr);
   const auto start = std::chrono::steady_clock::now();
   const render::SceneSynthStats stats = render::synthesizeScenes(instances, o, [&](int done, int) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::ostringstream fps;
-    fps.precision(3);
-    fps << (s > 0 ? done / s : 0.0) << " frames/s";
-    bar.update(done, fps.str());
+    bar.update(done, rounded(s > 0 ? done / s : 0.0) + " frames/s");
   });
   bar.finish();
-  std::cout.precision(3);
-  std::cout << "wrote " << stats.frames << " frames to " << o.sceneDir.string() << " in " << stats.seconds << " s: "
-            << (stats.seconds > 0 ? stats.frames / stats.seconds : 0.0) << " frames/s (rendering "
-            << stats.renderSeconds << " s)\n";
+  std::cout << "wrote " << stats.frames << " frames to " << o.sceneDir.string() << " in " << duration(1000 * stats.seconds)
+            << ": " << rounded(stats.seconds > 0 ? stats.frames / stats.seconds : 0.0) << " frames/s (rendering "
+            << duration(1000 * stats.renderSeconds) << ")\n";
+  // What the data set holds and why, so that its size is no surprise.
+  const std::filesystem::path instanceDir = std::filesystem::path(a.out) / "instances" / splitName(instanceSplit);
+  std::cout << "instances: " << ids.size() << " meshes (" << megabytes(bytesOf(instanceDir, ".ply"))
+            << ": the true shapes that dtf train pose, dtf eval's Chamfer distance and the viewer read) in "
+            << instanceDir.string();
+  if (a.sdfSamples)
+    std::cout << ", and their SDF samples (" << megabytes(bytesOf(instanceDir, ".sdf")) << ")";
+  else
+    std::cout << "; no SDF samples (add --sdf-samples for dtf train field, dtf field eval and dtf eval --field)";
+  std::cout << "\nframes: "
+            << megabytes(bytesOf(o.sceneDir, ".png") + bytesOf(o.sceneDir, ".txt") + bytesOf(o.sceneDir, ".json"))
+            << " in " << o.sceneDir.string() << "\n";
 }
 
 struct SheetArgs {
@@ -95,6 +124,7 @@ struct SheetArgs {
 };
 
 void runSheet(const SheetArgs& a) {
+  requireOutputFolder(a.out, "--out");
   std::vector<ContactSheetRow> rows;
   for (const auto& dir : a.dirs) {
     const auto prefixes = listNocsFrames(dir);
@@ -121,20 +151,34 @@ void registerSynth(CLI::App& app) {
   synth->require_subcommand(0, 1);
   auto a = std::make_shared<SynthArgs>();
   synth->add_option("--out", a->out, "data set folder (instances/ and scenes/<split>/ are written in it)");
-  synth->add_option("--split", a->split, "train, val (train instances) or test (unseen instances)");
-  synth->add_option("--scenes", a->scenes, "scene layouts");
-  synth->add_option("--views", a->views, "camera viewpoints per layout");
-  synth->add_option("--seed", a->seed, "seed of instances, layouts, views and noise");
+  synth->add_option("--split", a->split, "train, val (train instances) or test (unseen instances)")->capture_default_str();
+  synth->add_option("--scenes", a->scenes, "scene layouts")->capture_default_str();
+  synth->add_option("--views", a->views, "camera viewpoints per layout")->capture_default_str();
+  synth->add_option("--seed", a->seed, "seed of instances, layouts, views and noise")->capture_default_str();
   synth->add_option("--instance-seed", a->instanceSeed,
-                    "seed of the instances' shapes when it differs from --seed (the field's training set: 1)");
-  synth->add_option("--style", a->style, "sensor style: clean (CAMERA25-like) or real (REAL275-like)");
-  synth->add_option("--per-category", a->perCategory, "instances per category");
-  synth->add_option("--threads", a->threads, "worker threads for noise and PNG encoding (0: cores - 1)");
+                    "seed of the instances' shapes when it differs from --seed (the field's training set: 1; -1: --seed)")
+      ->capture_default_str();
+  synth->add_option("--style", a->style, "sensor style: clean (CAMERA25-like) or real (REAL275-like)")->capture_default_str();
+  synth->add_option("--per-category", a->perCategory, "instances per category")->capture_default_str();
+  synth->add_option("--threads", a->threads,
+                    "worker threads (0: every core for the instances, cores - 1 beside the renderer for the frames' "
+                    "noise and PNG encoding)")
+      ->capture_default_str();
   synth->add_option("--scenes-dir", a->scenesDir, "where the frames go (default OUT/scenes/SPLIT)");
-  synth->add_option("--mesh-resolution", a->meshResolution, "marching-cubes cells of the instance meshes written");
-  synth->add_option("--scene-mesh-resolution", a->sceneMeshResolution, "marching-cubes cells of the meshes rendered");
-  synth->add_option("--sdf-volume-samples", a->sdfVolumeSamples, "SDF samples per instance (near-surface + uniform)");
-  synth->add_option("--sdf-surface-samples", a->sdfSurfaceSamples, "surface samples with normals per instance");
+  synth->add_option("--mesh-resolution", a->meshResolution, "marching-cubes cells of the instance meshes written")
+      ->capture_default_str();
+  synth->add_option("--scene-mesh-resolution", a->sceneMeshResolution, "marching-cubes cells of the meshes rendered")
+      ->capture_default_str();
+  synth->add_flag("--sdf-samples", a->sdfSamples,
+                  "also write each instance's SDF samples (.sdf: 16 bytes a volume sample, 24 a surface sample, 0.64 MB "
+                  "at the default counts), which the frames do not need and dtf train field, dtf field "
+                  "eval|pictures|thin-parts and dtf eval --field read");
+  synth->add_option("--sdf-volume-samples", a->sdfVolumeSamples,
+                    "with --sdf-samples: SDF samples per instance (near-surface + uniform)")
+      ->capture_default_str();
+  synth->add_option("--sdf-surface-samples", a->sdfSurfaceSamples,
+                    "with --sdf-samples: surface samples with normals per instance")
+      ->capture_default_str();
   synth->callback([a, synth] {
     if (synth->get_subcommands().empty()) runSynth(*a);
   });
@@ -142,8 +186,8 @@ void registerSynth(CLI::App& app) {
   auto s = std::make_shared<SheetArgs>();
   CLI::App* sheet = synth->add_subcommand("sheet", "contact sheet of generated frames (colour, depth, mask, coord)");
   sheet->add_option("--out", s->out, "PNG to write")->required();
-  sheet->add_option("--frames", s->frames, "frames per folder");
-  sheet->add_option("--tile-width", s->tileWidth, "pixels per tile");
+  sheet->add_option("--frames", s->frames, "frames per folder")->check(CLI::Range(1, 10000))->capture_default_str();
+  sheet->add_option("--tile-width", s->tileWidth, "pixels per tile")->check(CLI::Range(16, 4096))->capture_default_str();
   sheet->add_option("dirs", s->dirs, "scene folders")->required();
   sheet->callback([s] { runSheet(*s); });
 }

@@ -1,18 +1,21 @@
 // `dtf synth instances --out DIR --split train|val|test --per-category N [--seed S]`: writes the
 // procedural object instances of a split (canonical meshes + SDF samples + index.json) with the
 // shapes library's writeInstanceSet, which is what the field trainer reads.
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "app/cli/command.h"
 #include "core/common/error.h"
 #include "core/data/instance_set.h"
+#include "core/nets/training_progress_bar.h"
 
 namespace dtf::cli {
 namespace {
 
 struct SynthInstancesArgs {
   std::string out, split = "train";
-  int perCategory = 10, threads = 2;
+  int perCategory = 10, threads = 0;
   uint64_t seed = 1;
 };
 
@@ -20,12 +23,12 @@ void runSynthInstances(const SynthInstancesArgs& a) {
   auto split = splitFromName(a.split);
   if (!split) throw InputError("--split", "must be train, val or test, got '" + a.split + "'");
   InstanceSetOptions options;
-  options.threads = a.threads;
+  options.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  nets::TrainingProgressBar bar("instances", a.perCategory * kNumCategories, std::cerr);
   auto ids = writeInstanceSet(a.out, *split, InstanceCounts::same(a.perCategory), a.seed, options,
-                              [](int done, int total, const std::string& name) {
-                                std::cout << "\r" << done << "/" << total << " " << name << "      " << std::flush;
-                              });
-  std::cout << "\nwrote " << ids.size() << " instances to " << a.out << "/instances/" << a.split << "\n";
+                              [&](int done, int, const std::string& name) { bar.update(done, name); });
+  bar.finish();
+  std::cout << "wrote " << ids.size() << " instances to " << a.out << "/instances/" << a.split << "\n";
 }
 
 void registerSynthInstances(CLI::App& app) {
@@ -39,10 +42,12 @@ void registerSynthInstances(CLI::App& app) {
   auto a = std::make_shared<SynthInstancesArgs>();
   CLI::App* cmd = synth->add_subcommand("instances", "object instances of one split (meshes + SDF samples)");
   cmd->add_option("--out", a->out, "data set folder")->required();
-  cmd->add_option("--split", a->split, "train, val or test");
-  cmd->add_option("--per-category", a->perCategory, "instances per category");
-  cmd->add_option("--seed", a->seed, "instance-set seed");
-  cmd->add_option("--threads", a->threads, "instances generated in parallel");
+  cmd->add_option("--split", a->split, "train, val or test")->capture_default_str();
+  cmd->add_option("--per-category", a->perCategory, "instances per category")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "instance-set seed")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "instances generated in parallel (0: every core)")
+      ->check(CLI::Range(0, 512))
+      ->capture_default_str();
   cmd->callback([a] { runSynthInstances(*a); });
 }
 

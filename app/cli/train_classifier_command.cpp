@@ -8,9 +8,12 @@
 #include <memory>
 
 #include "app/cli/command.h"
+#include "app/cli/shared_options.h"
+#include "app/cli/training_interruption.h"
 #include "core/common/category.h"
 #include "core/nets/point_classifier_trainer.h"
 #include "core/nets/pose_training_data.h"
+#include "core/nets/training_interrupt.h"
 #include "core/nets/torch_runtime.h"
 
 namespace dtf::cli {
@@ -35,7 +38,7 @@ void printScore(const nets::ClassifierScore& s) {
   }
 }
 
-void runTrainClassifier(const TrainClassifierArgs& a) {
+void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::PointClassifierConfig config = nets::readPointClassifierConfig(a.config);
@@ -57,8 +60,14 @@ void runTrainClassifier(const TrainClassifierArgs& a) {
   }
   nlohmann::json provenance{{"data", a.data},           {"split", a.split},   {"validation", a.validation},
                             {"validation_split", a.validationSplit}, {"device", a.device}, {"config_file", a.config}};
-  nets::PointClassifierTrainingResult r =
-      nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cout, provenance);
+  nets::PointClassifierTrainingResult r;
+  {
+    nets::TrainingInterruptScope interrupts;
+    r = nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cerr, provenance);
+  }
+  if (r.interrupted)
+    exitInterruptedTraining(command, "step " + std::to_string(r.steps) + " of " + std::to_string(config.training.steps),
+                            (std::filesystem::path(a.out) / "checkpoint").string());
   std::cout << "trained " << r.steps << " steps in " << std::setprecision(1) << std::fixed << r.seconds << " s (loss "
             << std::setprecision(4) << r.firstLoss << " -> " << r.lastLoss << "); model in " << a.out << "\n";
   if (!validation.empty()) printScore(r.validation);
@@ -76,11 +85,13 @@ void registerTrainClassifier(CLI::App& app) {
   cmd->add_option("--split", args->split, "split to train on")->capture_default_str();
   cmd->add_option("--validation", args->validation, "data set folder to score the trained classifier on");
   cmd->add_option("--validation-split", args->validationSplit, "its split")->capture_default_str();
-  cmd->add_option("--steps", args->steps, "training steps instead of the config's (0 = the config's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--device", args->device, "cpu or cuda[:N]")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--steps", args->steps, "training steps instead of the config's (0 = the config's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
-  cmd->callback([args] { runTrainClassifier(*args); });
+  cmd->callback([args, cmd] { runTrainClassifier(*args, *cmd); });
 }
 
 }  // namespace

@@ -9,10 +9,14 @@
 #include <sstream>
 
 #include "app/cli/command.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
+#include "app/cli/training_interruption.h"
 #include "core/common/atomic_file.h"
 #include "core/nets/detector_model.h"
 #include "core/nets/detector_trainer.h"
 #include "core/nets/torch_runtime.h"
+#include "core/nets/training_interrupt.h"
 #include "core/nets/training_loss_plot.h"
 #include "core/nets/training_progress_bar.h"
 
@@ -25,7 +29,7 @@ struct TrainDetectorArgs {
   bool resume = false;
 };
 
-void runTrainDetector(const TrainDetectorArgs& a) {
+void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::DetectorConfig config = nets::readDetectorConfig(a.config);
@@ -60,7 +64,7 @@ void runTrainDetector(const TrainDetectorArgs& a) {
 
   std::filesystem::path out(a.out);
   std::filesystem::create_directories(out);
-  nets::TrainingProgressBar bar("detector", config.steps, std::cout);
+  nets::TrainingProgressBar bar("detector", config.steps, std::cerr);
   nets::DetectorTrainingOptions options;
   options.device = device;
   options.checkpointDir = out;
@@ -71,22 +75,22 @@ void runTrainDetector(const TrainDetectorArgs& a) {
       << ") " << std::setprecision(3) << r.imagesPerSecond << " img/s";
     bar.update(step, s.str());
   };
-  nets::DetectorTrainingReport report = nets::trainDetector(model.net, frames, config, options);
+  nets::DetectorTrainingReport report;
+  {
+    nets::TrainingInterruptScope interrupts;
+    report = nets::trainDetector(model.net, frames, config, options);
+  }
+  if (report.interrupted) {
+    bar.endLine();
+    exitInterruptedTraining(command, "step " + std::to_string(report.stoppedAt) + " of " + std::to_string(config.steps),
+                            out.string());
+  }
   bar.finish();
   if (report.resumedFrom) std::cout << "resumed from step " << report.resumedFrom << "\n";
 
   model.save(out);
   nets::writeDetectorLog(out / "training_log.csv", report.log);
-  std::vector<nets::LossSeries> series(4);
-  series[0].name = "total";
-  series[1].name = "heatmap (focal)";
-  series[2].name = "code (L2)";
-  series[3].name = "segmentation (BCE)";
-  for (const auto& r : report.log) {
-    const double v[4] = {r.total, r.heatmap, r.code, r.seg};
-    for (int i = 0; i < 4; ++i) series[i].x.push_back(r.step), series[i].y.push_back(v[i]);
-  }
-  nets::writeLossCurvePng(out / "loss_curve.png", series, "detector training loss");
+  nets::writeDetectorLossCurve(out / "loss_curve.png", report.log);
   nlohmann::json training = {{"data", a.data},         {"split", a.split},
                              {"field", a.field},       {"init", a.init},
                              {"frames", frames.size()},
@@ -96,7 +100,7 @@ void runTrainDetector(const TrainDetectorArgs& a) {
                              {"device", a.device},     {"parameters", params},
                              {"flops_per_frame", flops}};
   writeBytesAtomically(out / "training.json", training.dump(2) + "\n");
-  std::cout << "trained in " << std::setprecision(1) << report.seconds << " s; model in " << out.string() << "\n";
+  std::cout << "trained in " << duration(1000 * report.seconds) << "; model in " << out.string() << "\n";
 }
 
 void registerTrainDetector(CLI::App& app) {
@@ -106,14 +110,14 @@ void registerTrainDetector(CLI::App& app) {
   cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>)")->required();
   cmd->add_option("--config", args->config, "detector config JSON (assets/detector/train_config.json)")->required();
   cmd->add_option("--out", args->out, "output folder: model, checkpoint, log, curve")->required();
-  cmd->add_option("--field", args->field, "trained field model folder: its codes supervise the V map");
+  cmd->add_option("--field", args->field, "trained field model folder: its codes supervise the V map (default: none, no code loss)");
   cmd->add_option("--split", args->split, "scene split to train on")->capture_default_str();
-  cmd->add_option("--device", args->device, "cpu or cuda")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
   cmd->add_option("--max-frames", args->maxFrames, "use only the first N frames (0 = all)")->capture_default_str();
   cmd->add_option("--init", args->init, "start from this trained detector folder's weights (fine-tuning)");
   cmd->add_flag("--resume", args->resume, "continue from OUT/detector_checkpoint.pt");
-  cmd->callback([args] { runTrainDetector(*args); });
+  cmd->callback([args, cmd] { runTrainDetector(*args, *cmd); });
 }
 
 }  // namespace

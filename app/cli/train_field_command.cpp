@@ -5,9 +5,13 @@
 #include <sstream>
 
 #include "app/cli/command.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
+#include "app/cli/training_interruption.h"
 #include "core/nets/field_model_io.h"
 #include "core/nets/field_trainer.h"
 #include "core/nets/torch_runtime.h"
+#include "core/nets/training_interrupt.h"
 #include "core/nets/training_loss_plot.h"
 #include "core/nets/training_progress_bar.h"
 
@@ -20,14 +24,9 @@ struct TrainFieldArgs {
   bool resume = false;
 };
 
-std::string throughput(double pps) {
-  std::ostringstream s;
-  s.precision(3);
-  s << pps / 1000 << "k pts/s";
-  return s.str();
-}
+std::string throughput(double pps) { return rounded(pps / 1000) + "k pts/s"; }
 
-void runTrainField(const TrainFieldArgs& a) {
+void runTrainField(const TrainFieldArgs& a, const CLI::App& command) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::FieldConfig config = nets::loadFieldConfig(a.config);
@@ -44,7 +43,7 @@ void runTrainField(const TrainFieldArgs& a) {
   options.onStep = [&](const nets::TrainingStatus& s) {
     if (s.stage != barStage) {
       if (bar) bar->finish();
-      bar = std::make_unique<nets::TrainingProgressBar>("stage " + std::to_string(s.stage), s.steps, std::cout);
+      bar = std::make_unique<nets::TrainingProgressBar>("stage " + std::to_string(s.stage), s.steps, std::cerr);
       barStage = s.stage;
     }
     std::ostringstream suffix;
@@ -52,9 +51,20 @@ void runTrainField(const TrainFieldArgs& a) {
     if (s.step == s.steps) bar->finish(suffix.str()), bar.reset(), barStage = -s.stage;
     else bar->update(s.step, suffix.str());
   };
-  nets::FieldTrainingReport report = nets::trainField(model, shapes, options);
-  if (bar) bar->finish();
+  nets::FieldTrainingReport report;
+  {
+    nets::TrainingInterruptScope interrupts;
+    report = nets::trainField(model, shapes, options);
+  }
+  bar.reset();
   if (report.resumedStage) std::cout << "resumed from stage " << report.resumedStage << " step " << report.resumedStep << "\n";
+  if (report.interrupted) {
+    const int steps = report.stoppedStage == 1 ? config.stage1Steps : config.stage2Steps;
+    exitInterruptedTraining(command,
+                            "stage " + std::to_string(report.stoppedStage) + " step " + std::to_string(report.stoppedStep) +
+                                " of " + std::to_string(steps),
+                            a.out);
+  }
   nlohmann::json training = report.toJson();
   training["data"] = a.data;
   training["split"] = a.split;
@@ -63,17 +73,9 @@ void runTrainField(const TrainFieldArgs& a) {
   nets::saveFieldModel(model, a.out, training);
   std::filesystem::path out(a.out);
   nets::writeLossCsv(out / "loss_log.csv", report.log);
-  std::vector<nets::LossSeries> series(2);
-  series[0].name = "stage 1 (T, z)";
-  series[1].name = "stage 2 (D, v)";
-  for (const auto& r : report.log) {
-    auto& s = series[r.stage - 1];
-    s.x.push_back(r.stage == 1 ? r.step : config.stage1Steps + r.step);
-    s.y.push_back(r.sdfLoss);
-  }
-  nets::writeLossCurvePng(out / "loss_curve.png", series, "field training: clamped L1 SDF loss");
-  std::cout << "stage 1: " << report.stageSeconds[0] << " s, " << throughput(report.pointsPerSecond[0]) << "; stage 2: "
-            << report.stageSeconds[1] << " s, " << throughput(report.pointsPerSecond[1]) << "\nwrote " << a.out
+  nets::writeFieldLossCurve(out / "loss_curve.png", report.log);
+  std::cout << "stage 1: " << duration(1000 * report.stageSeconds[0]) << ", " << throughput(report.pointsPerSecond[0])
+            << "; stage 2: " << duration(1000 * report.stageSeconds[1]) << ", " << throughput(report.pointsPerSecond[1]) << "\nwrote " << a.out
             << "/{manifest.json, field.pt, loss_log.csv, loss_curve.png}\n";
 }
 
@@ -84,12 +86,13 @@ void registerTrainField(CLI::App& app) {
   cmd->add_option("--data", args->data, "data set folder (DIR/instances/<split>/*.sdf)")->required();
   cmd->add_option("--config", args->config, "field config JSON (assets/field/field.json)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "model folder (checkpoints, manifest, weights, log)")->required();
-  cmd->add_option("--device", args->device, "cpu or cuda[:N]");
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)");
-  cmd->add_option("--split", args->split, "instance split to train on");
-  cmd->add_option("--max-per-category", args->maxPerCategory, "use at most N instances per category (0 = all)");
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
+  cmd->add_option("--split", args->split, "instance split to train on")->capture_default_str();
+  cmd->add_option("--max-per-category", args->maxPerCategory, "use at most N instances per category (0 = all)")
+      ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
-  cmd->callback([args] { runTrainField(*args); });
+  cmd->callback([args, cmd] { runTrainField(*args, *cmd); });
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 #include <memory>
 
 #include "app/cli/command.h"
+#include "core/common/number_format.h"
+#include "app/cli/shared_options.h"
+#include "app/cli/training_interruption.h"
 #include "core/common/error.h"
 #include "core/io/intrinsics_file.h"
 #include "core/nets/field_model_io.h"
@@ -15,6 +18,7 @@
 #include "core/nets/pose_trainer.h"
 #include "core/nets/pose_training_data.h"
 #include "core/nets/torch_runtime.h"
+#include "core/nets/training_interrupt.h"
 #include "render/gl_context.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_renderer.h"
@@ -53,7 +57,7 @@ class ViewRenderer {
   std::map<const TriangleMesh*, std::unique_ptr<render::GpuMesh>> meshes_;
 };
 
-void runTrainPose(const TrainPoseArgs& a) {
+void runTrainPose(const TrainPoseArgs& a, const CLI::App& command) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::PoseTrainerInputs in;
@@ -103,9 +107,20 @@ void runTrainPose(const TrainPoseArgs& a) {
   }
   in.meanSizes = nets::meanCategorySizes(haveScenes ? in.sceneSamples : in.viewSamples);
   in.provenance = {{"data", a.data}, {"split", a.split}, {"field", a.field}, {"device", a.device}, {"config_file", a.config}};
-  nets::PoseTrainingResult r = nets::trainPoseNetwork(in, a.out, device, a.resume, std::cout);
-  std::cout << "trained " << r.steps << " steps in " << r.seconds << " s (loss " << r.firstLoss << " -> " << r.lastLoss
-            << "); model in " << a.out << "\n";
+  nets::PoseTrainingResult r;
+  {
+    nets::TrainingInterruptScope interrupts;
+    r = nets::trainPoseNetwork(in, a.out, device, a.resume, std::cerr);
+  }
+  const std::string at = "step " + std::to_string(r.steps) + " of " + std::to_string(in.config.training.steps);
+  const std::string checkpoint = (std::filesystem::path(a.out) / "checkpoint").string();
+  if (r.interrupted) exitInterruptedTraining(command, at, checkpoint);
+  if (r.stopped) {  // --stop-after: a checkpoint, no model yet
+    printResumeHint(command, at + " (--stop-after)", checkpoint, {"stop-after"});
+    return;
+  }
+  std::cout << "trained " << r.steps << " steps in " << duration(1000 * r.seconds) << " (loss " << rounded(r.firstLoss)
+            << " -> " << rounded(r.lastLoss) << "); model in " << a.out << "\n";
 }
 
 void registerTrainPose(CLI::App& app) {
@@ -115,15 +130,17 @@ void registerTrainPose(CLI::App& app) {
   cmd->add_option("--data", args->data, "data set folder (DIR/scenes/<split>, DIR/instances/<split>)")->required();
   cmd->add_option("--config", args->config, "pose config JSON (assets/pose/pose.json)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "model folder (checkpoint, manifest, weights, log, curve)")->required();
-  cmd->add_option("--field", args->field, "trained field model folder (codes g, v and the template network)");
+  cmd->add_option("--field", args->field, "trained field model folder (codes g, v and the template network; default: none)");
   cmd->add_option("--split", args->split, "split to train on")->capture_default_str();
-  cmd->add_option("--device", args->device, "cpu or cuda[:N]")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "torch threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--steps", args->steps, "training steps instead of the config's (0 = the config's)")->check(CLI::NonNegativeNumber);
+  addDeviceOption(cmd, args->device);
+  addThreadsOption(cmd, args->threads);
+  cmd->add_option("--steps", args->steps, "training steps instead of the config's (0 = the config's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--stop-after", args->stopAfter, "stop after step N with a checkpoint (continue later with --resume)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
-  cmd->callback([args] { runTrainPose(*args); });
+  cmd->callback([args, cmd] { runTrainPose(*args, *cmd); });
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "app/viewer/frame_list.h"
 #include "core/common/error.h"
+#include "core/common/shipped_assets.h"
 #include "core/nets/field_model_io.h"
 #include "core/nets/field_weights_export.h"
 #include "core/nets/pipeline_estimator.h"
@@ -21,9 +22,9 @@ struct DetectionJob::Models {
 };
 
 ModelFolders findModelFolders() {
-  const std::filesystem::path demo = findDemoFolder();
-  if (demo.empty()) return {};
-  return modelFoldersIn(demo.parent_path());
+  const std::filesystem::path assets = findShippedAssets();
+  if (assets.empty()) return {};
+  return modelFoldersIn(assets);
 }
 
 ModelFolders modelFoldersIn(const std::filesystem::path& assets) {

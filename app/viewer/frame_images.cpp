@@ -62,18 +62,7 @@ void drawProjectedBox(cv::Mat& image, const ObjectPose& pose, const CameraIntrin
     if (!px[i].allFinite() || !px[j].allFinite()) return;
     cv::line(image, cv::Point2f(px[i].x(), px[i].y()), cv::Point2f(px[j].x(), px[j].y()), col, thickness, cv::LINE_AA);
   };
-  // boxCorners order: x signs + + - - + + - -, y + + + + - - - -, z + - + - + - + -: corners
-  // differing in one sign share an edge.
-  for (int i = 0; i < 8; ++i)
-    for (int j = i + 1; j < 8; ++j) {
-      const Eigen::Vector3d d = (c.col(i) - c.col(j)).cwiseAbs();
-      int differing = 0;
-      for (int a = 0; a < 3; ++a) {
-        const Eigen::Vector3d axis = pose.R.col(a);
-        if (std::abs((c.col(i) - c.col(j)).dot(axis)) > 1e-9 * (1 + d.sum())) ++differing;
-      }
-      if (differing == 1) line(i, j, color);
-    }
+  for (const auto& [i, j] : boxCornerEdges()) line(i, j, color);
   if (axes) {
     line(8, 9, cv::Scalar(60, 60, 230));
     line(8, 10, cv::Scalar(60, 200, 60));

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "core/common/error.h"
+#include "core/common/shipped_assets.h"
 #include "core/io/nocs_frame_reader.h"
 
 namespace dtf::viewer {
@@ -65,22 +66,10 @@ FrameList resolveFrameInput(const std::string& input) {
 }
 
 fs::path findDemoFolder() {
-  std::vector<fs::path> starts;
+  const fs::path assets = findShippedAssets();  // found as `dtf` finds it
   std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) starts.push_back(exe.parent_path());
-  starts.push_back(fs::current_path(ec));
-#ifdef DTF_SOURCE_DIR
-  starts.push_back(DTF_SOURCE_DIR);
-#endif
-  for (fs::path dir : starts) {
-    for (int up = 0; up < 6 && !dir.empty(); ++up, dir = dir.parent_path()) {
-      const fs::path demo = dir / "assets" / "demo";
-      if (fs::is_directory(demo, ec) && !framesFolder(demo).empty()) return demo;
-      if (dir == dir.parent_path()) break;
-    }
-  }
-  return {};
+  if (assets.empty() || !fs::is_directory(assets / "demo", ec) || framesFolder(assets / "demo").empty()) return {};
+  return assets / "demo";
 }
 
 }  // namespace dtf::viewer

@@ -1,6 +1,6 @@
 // Which frames the viewer steps through: the NOCS-layout frames of one folder, and the one shown.
 // The user opens a frame prefix (DIR/0003), a folder of frames (DIR), or a data set root (DIR with
-// scenes/<split>/); the bundled demo is found by searching upwards from the executable.
+// scenes/<split>/); the bundled demo is found with the shipped assets.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -18,8 +18,8 @@ struct FrameList {
 // exists) nor a folder holding frames (directly or in scenes/<split>/, "test" first).
 FrameList resolveFrameInput(const std::string& input);
 
-// The bundled demo's frames (assets/demo), looked for in the folders above the executable and
-// above the working directory, then in the source tree the viewer was built from. Empty when none.
+// The bundled demo's frames: the demo/ folder of the shipped assets (core/common/shipped_assets.h),
+// empty when there is none.
 std::filesystem::path findDemoFolder();
 
 }  // namespace dtf::viewer

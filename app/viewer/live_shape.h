@@ -16,7 +16,10 @@ namespace dtf::viewer {
 
 struct LiveShapeOptions {
   int coarseResolution = 32;  // while dragging
-  int fineResolution = 64;    // once released
+  // Once released. 64^3 falls between the points of thin walls (laptop lids, mug walls) and
+  // shows them as slats; 128^3 keeps them whole (`dtf field thin-parts`, assets/field/COMMAND.md)
+  // for about 100 ms a re-mesh instead of 40.
+  int fineResolution = 128;
   int threads = 2;
   bool correspondenceColors = true;  // colour by template coordinate (+0.5 as RGB), else none
   bool offsets = false;              // glyphs from every `offsetStride`-th vertex p to p + o

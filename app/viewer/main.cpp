@@ -13,18 +13,25 @@ int main(int argc, char** argv) {
   app.add_flag("--headless", options.headless, "Render offscreen (EGL, OSMesa fallback); no window");
   app.add_option("--screenshot", options.screenshotPath, "Write the last frame to this PNG");
   app.add_option("--size", size, "Window or picture size, WIDTHxHEIGHT")->capture_default_str();
-  app.add_option("--frames", options.frames, "Quit after N frames with status 0 (0: run until closed)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--frames", options.frames,
+                 "Quit after N rendered frames with status 0 (0: run until closed; headless: 3, enough to lay the panels out)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--frame,input", options.framePrefix,
                  "A NOCS-layout frame prefix (DIR/scenes/test/0000), a folder of frames or a data set root; "
                  "default: the bundled demo");
   app.add_flag("--no-demo", options.noDemo, "Start empty instead of opening the bundled demo");
-  app.add_option("--select", options.select, "Select object K after opening (a detection with --detect, else ground truth)");
+  app.add_option("--select", options.select,
+                 "Select object K after opening: with --detect the K-th detection in score order, else ground-truth "
+                 "object K (none when not given)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--panel", options.panels,
                  "Show only these panels: scene, frame, image, objects, help, editor, interp, export")
       ->check(CLI::IsMember({"scene", "frame", "image", "objects", "help", "editor", "interp", "export"}));
   app.add_flag("--detect", options.detect, "Run Detect (the full pipeline) on the opened frame first");
-  app.add_option("--refine", options.refine, "Refinement iterations for Detect")->check(CLI::Range(0, 10));
+  app.add_option("--refine", options.refine, "Refinement iterations for Detect")
+      ->check(CLI::Range(0, 10))
+      ->capture_default_str();
   app.add_option("--interp", options.interp,
                  "A,B[,T]: interpolate between two codes (a category, a training instance such as mug_0003, "
                  "or object:K after --detect) at T (default 0.5)");
@@ -47,6 +54,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     dtf::viewer::parseSize(size, &options.width, &options.height);
+    // Headless draws into memory only: without a picture to write (or timings to print) the run
+    // would show nothing and say nothing.
+    if (options.headless && options.screenshotPath.empty() && !options.bench)
+      throw std::invalid_argument("--headless renders offscreen and shows nothing: add --screenshot FILE.png (or --bench)");
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::invalid_argument& e) {

@@ -5,24 +5,19 @@
 #include <algorithm>
 
 #include "app/viewer/frame_actions.h"
+#include "app/viewer/panel_window.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shape_actions.h"
 #include "app/viewer/shortcuts.h"
+#include "app/viewer/text_fit.h"
 
 namespace dtf::viewer {
 namespace {
-// Width of the image/objects column at the right edge: 430 px, less on small windows so the 3D
-// view keeps most of the screen.
-float rightColumn() { return std::min(430.f, 0.36f * ImGui::GetMainViewport()->Size.x); }
-}
+float textWidth(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }
+}  // namespace
 
 void ScenePanel::draw(ViewerState& state, bool* open) {
-  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(260, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Scene", open)) {
-    ImGui::End();
-    return;
-  }
+  if (!beginPanel(state.layout, PanelId::Scene, "Scene", open)) return;
   ImGui::Checkbox("Points (P)", &state.showPoints);
   ImGui::SameLine(130);
   ImGui::Checkbox("Boxes (B)", &state.showBoxes);
@@ -38,26 +33,25 @@ void ScenePanel::draw(ViewerState& state, bool* open) {
   ImGui::SameLine();
   if (ImGui::Button("Sensor view (C)")) snapToSensor(state);
   ImGui::SliderFloat("Distance", &state.camera.distance, 0.05f, 10.f, "%.2f m", ImGuiSliderFlags_Logarithmic);
-  ImGui::End();
+  endPanel(state.layout, PanelId::Scene);
 }
 
 void FramePanel::draw(ViewerState& state, bool* open) {
-  ImGui::SetNextWindowPos(ImVec2(10, 230), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(260, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Frame", open)) {
-    ImGui::End();
-    return;
-  }
-  if (state.framePrefix.empty())
+  if (!beginPanel(state.layout, PanelId::Frame, "Frame", open)) return;
+  if (state.framePrefix.empty()) {
     ImGui::TextWrapped("No frame opened: type a frame prefix or a folder below.");
-  else
-    ImGui::TextWrapped("%s", state.framePrefix.c_str());
+  } else {
+    // One line: the front of a long path gives way, the frame's own name stays whole.
+    const std::string shown = elidePathFront(state.framePrefix, ImGui::GetContentRegionAvail().x, textWidth);
+    ImGui::TextUnformatted(shown.c_str());
+    if (shown != state.framePrefix && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.framePrefix.c_str());
+  }
   const int n = static_cast<int>(state.frames.prefixes.size());
   ImGui::BeginDisabled(n == 0 || state.frames.index == 0);
   if (ImGui::Button("< Prev")) stepFrame(state, -1);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::Text("%d / %d", n ? state.frames.index + 1 : 0, n);
+  ImGui::Text("frame %d / %d", n ? state.frames.index + 1 : 0, n);
   ImGui::SameLine();
   ImGui::BeginDisabled(n == 0 || state.frames.index + 1 >= n);
   if (ImGui::Button("Next >")) stepFrame(state, +1);
@@ -81,18 +75,18 @@ void FramePanel::draw(ViewerState& state, bool* open) {
   ImGui::Separator();
   const CameraIntrinsics& k = state.sensor;
   ImGui::Text("Sensor %dx%d, f %.1f/%.1f", k.width, k.height, k.fx, k.fy);
-  ImGui::Text("Frame %ld, %.1f ms", state.frameNumber, 1000.f * state.frameSeconds);
+  // The render loop's timing, worded so that it cannot be read as the data frame above.
+  if (state.timedFrames)
+    ImGui::TextDisabled("render %.1f ms", 1000.f * state.frameSeconds);
+  else
+    ImGui::TextDisabled("render: headless, fixed steps");
   if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
-  ImGui::End();
+  endPanel(state.layout, PanelId::Frame);
 }
 
 void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - rightColumn() - 10, 30), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Image", open, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::End();
-    return;
-  }
+  const PanelSlot slot = state.layout.slot(PanelId::Image);
+  if (!beginPanel(state.layout, PanelId::Image, "Image", open)) return;
   int mode = static_cast<int>(state.imageMode);
   ImGui::RadioButton("Colour", &mode, 0);
   ImGui::SameLine();
@@ -101,13 +95,21 @@ void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
   ImGui::SameLine();
   ImGui::Checkbox("Masks", &state.imageMasks);
   ImGui::SameLine();
-  ImGui::Checkbox("GT boxes", &state.imageBoxes);
+  ImGui::Checkbox("Boxes", &state.imageBoxes);
   const ImageTexture& image = scene.frameImage(state);
   if (image.empty()) {
     ImGui::TextUnformatted("No frame.");
   } else {
-    const float w = rightColumn() - 2 * ImGui::GetStyle().WindowPadding.x;
-    ImGui::Image(image.imguiId(), ImVec2(w, w * image.height() / image.width()));
+    // As wide as the panel, unless the column is short: then as tall as it leaves room for
+    // (title bar, this row, the depth legend's row, paddings), so the panels below still fit.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float aspect = static_cast<float>(image.width()) / static_cast<float>(image.height());
+    float w = ImGui::GetContentRegionAvail().x;
+    if (state.layout.arrange) {
+      const float chrome = ImGui::GetFrameHeight() + 2 * style.WindowPadding.y + 2 * ImGui::GetFrameHeightWithSpacing() + style.ItemSpacing.y;
+      w = std::max(32.f, std::min(w, (slot.maxHeight - chrome) * aspect));
+    }
+    ImGui::Image(image.imguiId(), ImVec2(w, w / aspect));
     if (state.imageMode == ImageMode::Depth && state.scene) {
       ImGui::Text("%.2f m", state.scene->depthMinM);
       ImGui::SameLine();
@@ -117,16 +119,21 @@ void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
       ImGui::Text("%.2f m", state.scene->depthMaxM);
     }
   }
-  ImGui::End();
+  endPanel(state.layout, PanelId::Image);
 }
 
 namespace {
 
+// Columns as wide as their contents and headers (columns of equal width cut the headers on a
+// narrow panel) and the table no wider than its columns, so a row reads across at any width.
+constexpr ImGuiTableFlags kTableFlags =
+    ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoHostExtendX;
+
 void groundTruthTable(ViewerState& state) {
-  if (!ImGui::BeginTable("gt", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
-  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
+  if (!ImGui::BeginTable("gt", 4, kTableFlags)) return;
+  ImGui::TableSetupColumn("#");
   ImGui::TableSetupColumn("category");
-  ImGui::TableSetupColumn("size (cm)");
+  ImGui::TableSetupColumn("size cm");
   ImGui::TableSetupColumn("model");
   ImGui::TableHeadersRow();
   const auto& objects = state.scene->groundTruth;
@@ -141,7 +148,7 @@ void groundTruthTable(ViewerState& state) {
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(categoryName(o.category).c_str());
     ImGui::TableNextColumn();
-    ImGui::Text("%.1f x %.1f x %.1f", 100 * o.pose.size.x(), 100 * o.pose.size.y(), 100 * o.pose.size.z());
+    ImGui::Text("%.0fx%.0fx%.0f", 100 * o.pose.size.x(), 100 * o.pose.size.y(), 100 * o.pose.size.z());
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(o.model.empty() ? "-" : o.model.c_str());
   }
@@ -149,8 +156,8 @@ void groundTruthTable(ViewerState& state) {
 }
 
 void predictionTable(ViewerState& state) {
-  if (!ImGui::BeginTable("pred", 7, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
-  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 20);
+  if (!ImGui::BeginTable("pred", 7, kTableFlags)) return;
+  ImGui::TableSetupColumn("#");
   ImGui::TableSetupColumn("category");
   ImGui::TableSetupColumn("score");
   ImGui::TableSetupColumn("size cm");
@@ -159,6 +166,7 @@ void predictionTable(ViewerState& state) {
   ImGui::TableSetupColumn("trans");
   ImGui::TableHeadersRow();
   for (size_t k = 0; k < state.predictions.size(); ++k) {
+    if (!predictionShown(state, k)) continue;
     const PredictedObject& p = state.predictions[k];
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
@@ -212,16 +220,10 @@ void predictionTable(ViewerState& state) {
 }  // namespace
 
 void ObjectsPanel::draw(ViewerState& state, bool* open) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Size.x - rightColumn() - 10, 440), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(rightColumn(), 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Objects", open)) {
-    ImGui::End();
-    return;
-  }
+  if (!beginPanel(state.layout, PanelId::Objects, "Objects", open)) return;
   if (!state.scene) {
     ImGui::TextUnformatted("No frame.");
-    ImGui::End();
+    endPanel(state.layout, PanelId::Objects);
     return;
   }
   // Detect.
@@ -243,19 +245,30 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
     ImGui::Checkbox("detections (red)", &state.showPredictions);
     ImGui::SameLine();
     ImGui::Checkbox("ground truth (green)", &state.showGroundTruth);
+    // Near-zero scores are objects the points barely support: listed only on request.
+    ImGui::SetNextItemWidth(80);
+    if (ImGui::SliderFloat("hide scores below", &state.minListedScore, 0.f, 0.5f, "%.2f")) ++state.predictionsVersion;
+    if (const int hidden = hiddenPredictions(state); hidden > 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(%d hidden)", hidden);
+    }
     predictionTable(state);
   }
-  if (state.scene->groundTruth.empty()) {
-    ImGui::TextDisabled("This frame has no ground truth (gt.json).");
-  } else if (state.predictions.empty() || ImGui::CollapsingHeader("Ground truth")) {
-    ImGui::TextUnformatted("Ground truth (green boxes); click a row to select.");
-    groundTruthTable(state);
+  // The shape view is about one shape: the frame's truth would only be in the way.
+  if (state.viewMode == ViewMode::Scene) {
+    if (state.scene->groundTruth.empty()) {
+      ImGui::TextDisabled("This frame has no ground truth (gt.json).");
+    } else if (state.predictions.empty() || ImGui::CollapsingHeader("Ground truth")) {
+      ImGui::TextWrapped("Ground truth (green boxes); click a row to select.");
+      groundTruthTable(state);
+    }
   }
-  ImGui::End();
+  endPanel(state.layout, PanelId::Objects);
 }
 
-void HelpPanel::draw(ViewerState&, bool* open) {
-  ImGui::SetNextWindowPos(ImVec2(280, 30), ImGuiCond_FirstUseEver);
+void HelpPanel::draw(ViewerState& state, bool* open) {
+  // Over the 3D view between the columns: a key list looked at and closed again (F1).
+  ImGui::SetNextWindowPos(ImVec2(state.layout.centreLeft(), state.layout.top()), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Help", open, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;

@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include "app/viewer/frame_images.h"
+#include "app/viewer/shape_actions.h"
+#include "app/viewer/shape_camera.h"
 #include "core/geometry/object_pose.h"
 #include "render/pinhole_projection.h"
 
@@ -108,15 +110,20 @@ void SceneView::handleInput(ViewerState& state, float focalPx) const {
 }
 
 void SceneView::syncPredictions(const ViewerState& state) {
-  if (predictionsVersion_ == state.predictionsVersion) return;
-  predictionsVersion_ = state.predictionsVersion;
-  predictedMeshes_.clear();
-  std::vector<Eigen::Vector3f> ends, colors;
-  for (const PredictedObject& p : state.predictions) {
-    appendAxes(p.pose, ends, colors);
-    predictedMeshes_.push_back(std::make_unique<render::GpuMesh>());
-    if (!p.mesh.empty()) predictedMeshes_.back()->update(p.mesh);
+  // The axes follow the score filter, which keeps the selected detection in view.
+  if (predictionsVersion_ == state.predictionsVersion && predictedAxesSelection_ == state.selectedPrediction) return;
+  if (predictionsVersion_ != state.predictionsVersion) {
+    predictedMeshes_.clear();
+    for (const PredictedObject& p : state.predictions) {
+      predictedMeshes_.push_back(std::make_unique<render::GpuMesh>());
+      if (!p.mesh.empty()) predictedMeshes_.back()->update(p.mesh);
+    }
   }
+  predictionsVersion_ = state.predictionsVersion;
+  predictedAxesSelection_ = state.selectedPrediction;
+  std::vector<Eigen::Vector3f> ends, colors;
+  for (size_t k = 0; k < state.predictions.size(); ++k)
+    if (predictionShown(state, k)) appendAxes(state.predictions[k].pose, ends, colors);
   predictedAxes_.update(ends, colors);
 }
 
@@ -155,24 +162,26 @@ void SceneView::syncScene(const ViewerState& state) {
 void SceneView::draw(render::OffscreenRenderer& renderer, const ViewerState& state) {
   syncScene(state);
   syncPredictions(state);
-  renderer.setCamera(render::intrinsicsForFov(renderer.width(), renderer.height(), kVerticalFovDegrees), 0.01f, 50.f);
+  CameraIntrinsics view = render::intrinsicsForFov(renderer.width(), renderer.height(), kVerticalFovDegrees);
+  // One shape: centred between the panels rather than behind one of them.
+  if (state.viewMode == ViewMode::Shape && state.layout.freeCentreX() > 0) view.cx = state.layout.freeCentreX() - 0.5;
+  renderer.setCamera(view, 0.01f, 50.f);
   renderer.setBackground({0.13f, 0.14f, 0.16f});
   renderer.clear();
   if (state.viewMode == ViewMode::Shape) {
     // The canonical frame is +y up, the view's world is the OpenCV frame (+y down): turn it over.
-    Eigen::Matrix4f canonicalToWorld = Eigen::Matrix4f::Identity();
-    canonicalToWorld(1, 1) = canonicalToWorld(2, 2) = -1.f;
-    drawShape(renderer, state, state.shapeCamera.worldToCamera() * canonicalToWorld);
+    drawShape(renderer, state, state.shapeCamera.worldToCamera() * canonicalToWorld());
   } else {
     drawScene(renderer, state, state.camera.worldToCamera());
   }
 }
 
 void SceneView::drawShape(render::OffscreenRenderer& renderer, const ViewerState& state, const Eigen::Matrix4f& worldToCamera) {
-  if (state.showAxes) renderer.drawLines(axes_, worldToCamera, 3.f);
-  renderer.drawLines(canonicalBox_, worldToCamera, 1.f, -1, Eigen::Vector3f(0.4f, 0.42f, 0.48f));
+  // Nothing chosen: an empty frame says nothing (the app shows what to do instead).
   const LiveShape* shape = activeShape(state);
   if (!shape) return;
+  if (state.showAxes) renderer.drawLines(axes_, worldToCamera, 3.f);
+  renderer.drawLines(canonicalBox_, worldToCamera, 1.f, -1, Eigen::Vector3f(0.4f, 0.42f, 0.48f));
   syncShape(*shape);
   if (shapeMesh_.triangleCount() > 0) {
     render::MeshStyle style;
@@ -210,6 +219,7 @@ void SceneView::drawScene(render::OffscreenRenderer& renderer, const ViewerState
   }
   if (!predictions) return;
   for (size_t k = 0; k < state.predictions.size(); ++k) {
+    if (!predictionShown(state, k)) continue;
     const PredictedObject& p = state.predictions[k];
     const bool selected = static_cast<int>(k) == state.selectedPrediction;
     if (state.showMeshes && k < predictedMeshes_.size() && predictedMeshes_[k]->triangleCount() > 0) {
@@ -242,6 +252,7 @@ const ImageTexture& SceneView::frameImage(const ViewerState& state) {
     }
   if (state.imageBoxes && state.showPredictions)
     for (size_t k = 0; k < state.predictions.size(); ++k) {
+      if (!predictionShown(state, k)) continue;
       const bool selected = static_cast<int>(k) == state.selectedPrediction;
       drawProjectedBox(picture, state.predictions[k].pose, s.frame.intrinsics,
                        selected ? cv::Scalar(25, 215, 255) : cv::Scalar(50, 50, 240), selected ? 3 : 2);

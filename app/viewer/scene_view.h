@@ -49,6 +49,7 @@ class SceneView {
   std::vector<std::unique_ptr<render::GpuMesh>> predictedMeshes_;
   render::GpuLines predictedAxes_;
   long predictionsVersion_ = -1;
+  int predictedAxesSelection_ = -1;
   // The shape view's live shape (editor or interpolation): mesh, offset glyphs, SDF slice.
   render::GpuMesh shapeMesh_;
   render::GpuLines shapeOffsets_, canonicalBox_;

@@ -1,5 +1,6 @@
 #include "app/viewer/shape_actions.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/common/error.h"
@@ -25,6 +26,8 @@ bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
     return false;
   }
   state.predictions = std::move(outcome.objects);
+  std::stable_sort(state.predictions.begin(), state.predictions.end(),
+                   [](const PredictedObject& a, const PredictedObject& b) { return a.score > b.score; });
   ++state.predictionsVersion;
   state.selectedPrediction = -1;
   if (state.editor.prediction() >= 0) state.editor = CodeEditor{};
@@ -36,6 +39,17 @@ bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
   if (outcome.droppedOther > 0) s << "; " << outcome.droppedOther << " without enough depth";
   state.detectStatus = s.str();
   return true;
+}
+
+bool predictionShown(const ViewerState& state, size_t k) {
+  return k < state.predictions.size() &&
+         (state.predictions[k].score >= state.minListedScore || static_cast<int>(k) == state.selectedPrediction);
+}
+
+int hiddenPredictions(const ViewerState& state) {
+  int n = 0;
+  for (size_t k = 0; k < state.predictions.size(); ++k) n += !predictionShown(state, k);
+  return n;
 }
 
 void clearPredictions(ViewerState& state) {
@@ -57,6 +71,7 @@ bool editPrediction(ViewerState& state, int k) {
   const PredictedObject& p = state.predictions[static_cast<size_t>(k)];
   state.editor.begin(*state.field, p.category, p.deformCode, k);
   state.shapeSource = ShapeSource::Editor;
+  aimShapeCamera(state);
   return true;
 }
 
@@ -64,6 +79,7 @@ bool editTemplate(ViewerState& state, Category category) {
   if (!requireField(state)) return false;
   state.editor.begin(*state.field, category, {}, -1);
   state.shapeSource = ShapeSource::Editor;
+  aimShapeCamera(state);
   return true;
 }
 
@@ -104,8 +120,17 @@ bool startInterpolation(ViewerState& state, const std::string& spec) {
   }
   state.shapeSource = ShapeSource::Interpolation;
   state.viewMode = ViewMode::Shape;
+  aimShapeCamera(state);
   return true;
 }
+
+std::optional<Category> shownShapeCategory(const ViewerState& state) {
+  if (state.shapeSource == ShapeSource::Editor && state.editor.active()) return state.editor.category();
+  if (state.shapeSource == ShapeSource::Interpolation && state.interpolation.ready()) return state.interpolation.a().code.category;
+  return std::nullopt;
+}
+
+void aimShapeCamera(ViewerState& state) { state.shapeCamera = shapeCameraFor(shownShapeCategory(state).value_or(Category::Mug)); }
 
 void updateShapes(ViewerState& state, float deltaSeconds) {
   if (!state.field) return;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "app/viewer/export_actions.h"
+#include "app/viewer/panel_window.h"
 #include "app/viewer/shape_actions.h"
 #include "core/common/error.h"
 
@@ -24,9 +25,12 @@ bool inputText(const char* label, std::string& text) {
 
 // The re-mesh time and the two speed-ups (live_shape.h) with their switches.
 void meshTiming(LiveShape& shape) {
-  if (shape.meshResolution() > 0)
-    ImGui::TextDisabled("mesh %d^3: %.0f ms, %zu triangles%s", shape.meshResolution(), shape.lastMeshMs(),
-                        shape.mesh().triangles.size(), shape.usedTemplateGrid() ? ", T from grid" : "");
+  if (shape.meshResolution() > 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("mesh %d^3: %.0f ms, %zu triangles%s", shape.meshResolution(), shape.lastMeshMs(),
+                       shape.mesh().triangles.size(), shape.usedTemplateGrid() ? ", T from grid" : "");
+    ImGui::PopStyleColor();
+  }
   ImGui::Checkbox("template grid", &shape.options.templateGrid);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Read T(p + o, g) from a 128^3 grid of the template (built once per template code%s):\n"
@@ -41,14 +45,11 @@ void meshTiming(LiveShape& shape) {
 
 // Begins a panel that needs the field's weights; false (window already ended) when it is
 // collapsed or, saying why, when there are no weights.
-bool beginFieldWindow(const char* title, const ViewerState& state, bool* open) {
-  if (!ImGui::Begin(title, open)) {
-    ImGui::End();
-    return false;
-  }
+bool beginFieldWindow(PanelId id, const char* title, ViewerState& state, bool* open) {
+  if (!beginPanel(state.layout, id, title, open)) return false;
   if (!state.field) {
     ImGui::TextWrapped("%s", state.fieldStatus.empty() ? "No field weights loaded." : state.fieldStatus.c_str());
-    ImGui::End();
+    endPanel(state.layout, id);
     return false;
   }
   return true;
@@ -65,27 +66,28 @@ void viewToggle(ViewerState& state, ShapeSource source) {
 }  // namespace
 
 void EditorPanel::draw(ViewerState& state, bool* open) {
-  ImGui::SetNextWindowPos(ImVec2(10, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  if (!beginFieldWindow("Latent code", state, open)) return;
+  if (!beginFieldWindow(PanelId::Editor, "Latent code", state, open)) return;
   CodeEditor& e = state.editor;
   if (!e.active()) {
     ImGui::TextWrapped("Select a detected object and press Edit (or E), or start from a template:");
-    for (Category c : kCategories) {
-      if (ImGui::SmallButton(categoryName(c).c_str())) {
-        editTemplate(state, c);
+    // The buttons flow onto a second row when the panel is narrow.
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    for (size_t i = 0; i < kCategories.size(); ++i) {
+      const std::string name = categoryName(kCategories[i]);
+      const float w = ImGui::CalcTextSize(name.c_str()).x + 2 * ImGui::GetStyle().FramePadding.x;
+      if (i > 0 && ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w <= right) ImGui::SameLine();
+      if (ImGui::SmallButton(name.c_str())) {
+        editTemplate(state, kCategories[i]);
         state.viewMode = ViewMode::Shape;
       }
-      ImGui::SameLine();
     }
-    ImGui::NewLine();
-    ImGui::End();
+    endPanel(state.layout, PanelId::Editor);
     return;
   }
   if (e.prediction() >= 0)
-    ImGui::Text("Object %d (%s): its deformation code v", e.prediction(), categoryName(e.category()).c_str());
+    ImGui::TextWrapped("Object %d (%s): its deformation code v", e.prediction(), categoryName(e.category()).c_str());
   else
-    ImGui::Text("Free shape on the %s template", categoryName(e.category()).c_str());
+    ImGui::TextWrapped("Free shape on the %s template", categoryName(e.category()).c_str());
   viewToggle(state, ShapeSource::Editor);
   int templ = categoryIndex(e.templateCategory());
   std::string names;
@@ -110,21 +112,18 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
       if (ImGui::SliderFloat(label, &value, -1.f, 1.f, "%.3f")) e.setValue(i, value);
     }
   }
-  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the predicted code" : "Reset to the mean code")) e.reset();
+  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the prediction" : "Reset to the mean")) e.reset();
   ImGui::SameLine();
   if (ImGui::Button("Close")) {
     state.editor = CodeEditor{};
     state.viewMode = ViewMode::Scene;
   }
   meshTiming(e.shape);
-  ImGui::End();
+  endPanel(state.layout, PanelId::Editor);
 }
 
 void InterpolationPanel::draw(ViewerState& state, bool* open) {
-  // The right column's top: in the shape view the image panel is hidden.
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetMainViewport()->Size.x - 350, 30), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  if (!beginFieldWindow("Interpolation", state, open)) return;
+  if (!beginFieldWindow(PanelId::Interpolation, "Interpolation", state, open)) return;
   Interpolation& in = state.interpolation;
   const std::vector<CodeEndpoint> choices = endpointChoices(*state.field, state.predictions);
   auto pick = [&](const char* label, int* choice, const std::string& current) {
@@ -145,10 +144,11 @@ void InterpolationPanel::draw(ViewerState& state, bool* open) {
     in.setEndpoints(choices[static_cast<size_t>(choiceA)], choices[static_cast<size_t>(choiceB)]);
     state.shapeSource = ShapeSource::Interpolation;
     state.viewMode = ViewMode::Shape;
+    aimShapeCamera(state);
   }
   if (!in.ready()) {
     ImGui::TextWrapped("Choose two codes: templates, detected objects or the field's training instances.");
-    ImGui::End();
+    endPanel(state.layout, PanelId::Interpolation);
     return;
   }
   viewToggle(state, ShapeSource::Interpolation);
@@ -166,18 +166,14 @@ void InterpolationPanel::draw(ViewerState& state, bool* open) {
   ImGui::Checkbox("SDF slice", &o.slice);
   if (o.slice) ImGui::SliderFloat("slice z", &o.sliceZ, -0.5f, 0.5f, "%.2f");
   meshTiming(in.shape);
-  ImGui::TextDisabled("Colours: template x, y, z + 0.5 as red, green,\nblue: the same part keeps its colour across\nshapes.");
-  ImGui::End();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Colours: template x, y, z + 0.5 as red, green, blue: the same part keeps its colour across shapes.");
+  ImGui::PopStyleColor();
+  endPanel(state.layout, PanelId::Interpolation);
 }
 
 void ExportPanel::draw(ViewerState& state, bool* open) {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(10, vp->Size.y - 230), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Export", open)) {
-    ImGui::End();
-    return;
-  }
+  if (!beginPanel(state.layout, PanelId::Export, "Export", open)) return;
   if (state.viewMode == ViewMode::Shape) {
     ImGui::TextWrapped("The shape on screen (canonical frame).");
   } else {
@@ -191,7 +187,10 @@ void ExportPanel::draw(ViewerState& state, bool* open) {
     ImGui::Checkbox("point cloud", &points);
     ImGui::EndDisabled();
   }
-  inputText("file (.glb .gltf .ply .obj)", path);
+  // Labels above their fields, which take the panel's width: beside them they were cut off.
+  ImGui::TextUnformatted("Mesh file (.glb .gltf .ply .obj)");
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  inputText("##export-path", path);
   if (ImGui::Button("Export")) {
     try {
       message = exportObjects(state, {path, scope == 1, cameraFrame, points, boxes});
@@ -201,13 +200,15 @@ void ExportPanel::draw(ViewerState& state, bool* open) {
     }
   }
   ImGui::Separator();
-  inputText("screenshot (.png)", screenshot);
+  ImGui::TextUnformatted("Screenshot (.png)");
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  inputText("##screenshot-path", screenshot);
   if (ImGui::Button("Save screenshot (F12)")) {
     state.screenshotRequest = screenshot;
     message = "saved " + screenshot;
   }
   if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
-  ImGui::End();
+  endPanel(state.layout, PanelId::Export);
 }
 
 }  // namespace dtf::viewer

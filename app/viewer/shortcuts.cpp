@@ -29,7 +29,7 @@ const std::vector<Shortcut>& shortcuts() {
 
 void resetView(ViewerState& state) {
   if (state.viewMode == ViewMode::Shape)
-    state.shapeCamera = ViewerState::defaultShapeCamera();
+    aimShapeCamera(state);
   else
     state.camera = state.scene ? cameraForScene(*state.scene) : ViewerState::defaultCamera();
 }

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -10,9 +11,12 @@
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shape_actions.h"
+#include "core/common/median.h"
+#include "core/common/number_format.h"
 #include "core/common/error.h"
 #include "core/io/frame_warnings.h"
 #include "app/viewer/shortcuts.h"
+#include "app/viewer/text_fit.h"
 #include "app/viewer/viewer_host.h"
 #include "render/gl_api.h"
 #include "render/pinhole_projection.h"
@@ -40,10 +44,22 @@ void loadFieldWeights(ViewerState& state, const ModelFolders& folders) {
 // Waits for the GPU (llvmpipe on CPUs) so a frame's time includes its drawing.
 void glFinishForBench(ViewerHost&) { render::gl::Finish(); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+// The shape view with nothing in it: what to do instead of an empty frame, in the band between
+// the panel columns.
+void drawEmptyShapeViewHint(const PanelLayout& layout) {
+  const float width = std::max(160.f, layout.centreRight() - layout.centreLeft() - 16);
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(0.5f * (layout.centreLeft() + layout.centreRight()), 0.45f * viewport->Size.y), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(width, 420.f), 0), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+  if (ImGui::Begin("##empty shape view", nullptr, flags))
+    ImGui::TextWrapped(
+        "No shape chosen. Pick a template or a detected object in Latent code, or two codes in Interpolation "
+        "(View menu). Tab: back to the scene.");
+  ImGui::End();
 }
 
 }  // namespace
@@ -84,7 +100,19 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     for (size_t k = 0; k < state_.predictions.size(); ++k) updateShapes(state_, 0.f);
   }
   state_.refineIterations = options_.refine;
-  if (!state_.predictions.empty())
+  // --select K counts the detections after --detect (in score order, as the table lists them),
+  // else the ground truth; a K that is not there is an error, not a silent "nothing selected".
+  if (options_.select >= 0 && state_.scene && state_.error.empty()) {
+    const int detected = static_cast<int>(state_.predictions.size());
+    const int truth = static_cast<int>(state_.scene->groundTruth.size());
+    const int n = options_.detect ? detected : truth;
+    if (options_.select >= n)
+      state_.error = "--select " + std::to_string(options_.select) + ": the frame has " + std::to_string(n) +
+                     (options_.detect ? " detected object(s)" : " ground-truth object(s)") +
+                     (n > 0 ? " (0.." + std::to_string(n - 1) + ")" : std::string()) +
+                     (options_.detect ? "" : "; with --detect, K counts the detections");
+  }
+  if (options_.detect)
     selectPrediction(state_, options_.select);
   else
     selectObject(state_, options_.select);
@@ -110,6 +138,8 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   }
   if (options_.view == "scene") state_.viewMode = ViewMode::Scene;
   if (options_.view == "shape") state_.viewMode = ViewMode::Shape;
+  // The shape view with no shape: the code editor's panel lists what to pick.
+  if (state_.viewMode == ViewMode::Shape && !SceneView::activeShape(state_)) editorOpen_ = true;
   if (options_.imageMode == "depth") state_.imageMode = ImageMode::Depth;
   if (!options_.panels.empty()) {
     auto wanted = [&](const char* name) {
@@ -157,13 +187,18 @@ void ViewerApp::drawMenuBar() {
     bool shapeView = state_.viewMode == ViewMode::Shape;
     if (ImGui::MenuItem("Shape view", "Tab", &shapeView)) state_.viewMode = shapeView ? ViewMode::Shape : ViewMode::Scene;
     ImGui::Separator();
+    ImGui::MenuItem("Arrange panels", nullptr, &state_.layout.arrange);
+    ImGui::Separator();
     if (ImGui::MenuItem("Reset view", "R")) resetView(state_);
     if (ImGui::MenuItem("Sensor view", "C")) snapToSensor(state_);
     ImGui::EndMenu();
   }
   if (!state_.framePrefix.empty()) {
-    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(state_.framePrefix.c_str()).x - 20);
-    ImGui::TextDisabled("%s", state_.framePrefix.c_str());
+    // Right-aligned after the menus, its front elided when the window is narrow.
+    const float from = ImGui::GetCursorPosX() + 40, room = ImGui::GetWindowWidth() - from - 20;
+    const std::string shown = elidePathFront(state_.framePrefix, room, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    ImGui::SameLine(std::max(from, ImGui::GetWindowWidth() - ImGui::CalcTextSize(shown.c_str()).x - 20));
+    ImGui::TextDisabled("%s", shown.c_str());
   }
   ImGui::EndMainMenuBar();
 }
@@ -176,17 +211,23 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   pollDetection();
   state_.interacting = ImGui::IsAnyItemActive();
   updateShapes(state_, deltaSeconds);
-  // Panels.
+  // Panels, column by column in the layout's order (panel_layout.h): each is placed below the
+  // ones drawn before it in its column.
   // The shape view is about one shape: the frame's panels step aside for the shape's.
   const bool sceneView = state_.viewMode == ViewMode::Scene;
-  if (sceneOpen_ && sceneView) scenePanel_.draw(state_, &sceneOpen_);
-  if (frameOpen_ && sceneView) framePanel_.draw(state_, &frameOpen_);
-  if (imageOpen_ && sceneView) imagePanel_.draw(state_, scene, &imageOpen_);
-  if (objectsOpen_) objectsPanel_.draw(state_, &objectsOpen_);
+  const std::array<bool, kPanelCount> shown = {sceneOpen_ && sceneView, frameOpen_ && sceneView, editorOpen_, exportOpen_,
+                                               imageOpen_ && sceneView, interpolationOpen_, objectsOpen_};
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  state_.layout.beginFrame(viewport->Size.x, viewport->Size.y, ImGui::GetFrameHeight(), shown);
+  if (shown[0]) scenePanel_.draw(state_, &sceneOpen_);
+  if (shown[1]) framePanel_.draw(state_, &frameOpen_);
+  if (shown[2]) editorPanel_.draw(state_, &editorOpen_);
+  if (shown[3]) exportPanel_.draw(state_, &exportOpen_);
+  if (shown[4]) imagePanel_.draw(state_, scene, &imageOpen_);
+  if (shown[5]) interpolationPanel_.draw(state_, &interpolationOpen_);
+  if (shown[6]) objectsPanel_.draw(state_, &objectsOpen_);
   if (helpOpen_) helpPanel_.draw(state_, &helpOpen_);
-  if (editorOpen_) editorPanel_.draw(state_, &editorOpen_);
-  if (interpolationOpen_) interpolationPanel_.draw(state_, &interpolationOpen_);
-  if (exportOpen_) exportPanel_.draw(state_, &exportOpen_);
+  if (!sceneView && !SceneView::activeShape(state_)) drawEmptyShapeViewHint(state_.layout);
   // Editing or interpolating opens its panel.
   if (state_.editor.active() && state_.shapeSource == ShapeSource::Editor && state_.viewMode == ViewMode::Shape) editorOpen_ = true;
   drawErrorPopup(state_);
@@ -242,7 +283,7 @@ int ViewerApp::runBench(ViewerHost& host, SceneView& scene) {
     frameMs.push_back(ms(t0, clock::now()));
   }
   std::cout << "bench: 3D view frame (full demo scene, " << host.renderer().width() << "x" << host.renderer().height()
-            << "): median " << median(frameMs) << " ms over 30 frames\n";
+            << "): median " << duration(median(frameMs)) << " over 30 frames\n";
   if (state_.field) {
     std::vector<double> coarse, fine;
     CodeEditor editor;
@@ -255,8 +296,8 @@ int ViewerApp::runBench(ViewerHost& host, SceneView& scene) {
       fine.push_back(editor.shape.lastMeshMs());
     }
     std::cout << "bench: code slider re-mesh (mug, 2 threads, correspondence colours): coarse "
-              << editor.shape.options.coarseResolution << "^3 median " << median(coarse) << " ms, fine "
-              << editor.shape.options.fineResolution << "^3 median " << median(fine) << " ms\n";
+              << editor.shape.options.coarseResolution << "^3 median " << duration(median(coarse)) << ", fine "
+              << editor.shape.options.fineResolution << "^3 median " << duration(median(fine)) << "\n";
   }
   if (state_.scene) {
     std::vector<double> boxesMs, meshesMs;
@@ -284,8 +325,8 @@ int ViewerApp::runBench(ViewerHost& host, SceneView& scene) {
     }
     if (!boxesMs.empty())
       std::cout << "bench: Detect (refine " << state_.refineIterations << ", " << state_.predictions.size()
-                << " objects): boxes on screen after median " << median(boxesMs) << " ms, every mesh ("
-                << kDetectionMeshResolution << "^3) after " << median(meshesMs) << " ms, over " << boxesMs.size()
+                << " objects): boxes on screen after median " << duration(median(boxesMs)) << ", every mesh ("
+                << kDetectionMeshResolution << "^3) after " << duration(median(meshesMs)) << ", over " << boxesMs.size()
                 << " runs\n";
   }
   return 0;
@@ -304,6 +345,7 @@ int ViewerApp::run() {
     }
   }
   if (!host) host = makeHeadlessHost(options_.width, options_.height);
+  state_.timedFrames = !options_.headless;
   std::cout << "dtf-viewer: " << (options_.headless ? "headless" : "window") << ", OpenGL "
             << host->context().description() << "\n";
   // Headless runs are scripted: a frame that failed to open must fail the run, not give an empty picture.

@@ -8,7 +8,9 @@
 #include "app/viewer/frame_list.h"
 #include "app/viewer/frame_scene.h"
 #include "app/viewer/interpolation.h"
+#include "app/viewer/panel_layout.h"
 #include "app/viewer/predicted_objects.h"
+#include "app/viewer/shape_camera.h"
 #include "app/viewer/viewer_settings.h"
 #include "core/geometry/camera_intrinsics.h"
 #include "render/orbit_camera.h"
@@ -42,6 +44,9 @@ struct ViewerState {
   std::vector<PredictedObject> predictions;
   long predictionsVersion = 0;  // bumped whenever `predictions` (or their meshes) change
   int selectedPrediction = -1;
+  // Detections scoring below this are left out of the table, the boxes and the meshes (the
+  // Objects panel says how many, and its slider lowers it); the selected one always shows.
+  float minListedScore = 0.05f;
   bool showPredictions = true, showGroundTruth = true;
   int refineIterations = 0;
   bool detectRequested = false;  // the Detect button; the app starts the worker
@@ -54,7 +59,7 @@ struct ViewerState {
   Interpolation interpolation;
   ViewMode viewMode = ViewMode::Scene;
   ShapeSource shapeSource = ShapeSource::Editor;
-  render::OrbitCamera shapeCamera = defaultShapeCamera();
+  render::OrbitCamera shapeCamera = shapeCameraFor(Category::Mug);  // aimShapeCamera: the shape's category
   bool interacting = false;  // a slider is being dragged: shapes re-mesh coarse
 
   std::string screenshotRequest;  // written after the next frame, then cleared
@@ -64,18 +69,11 @@ struct ViewerState {
   ViewerSettings settings;
   bool persistSettings = false;  // window mode: recent files are saved
 
-  long frameNumber = 0;
-  float frameSeconds = 0.f;
+  PanelLayout layout;  // where the panels go (recomputed from the window size every frame)
 
-  // The shape view: the canonical frame's origin from the front-right, above.
-  static render::OrbitCamera defaultShapeCamera() {
-    render::OrbitCamera c;
-    c.target = {0.f, 0.f, 0.f};
-    c.distance = 2.0f;
-    c.yawRadians = 2.5f;
-    c.pitchRadians = 0.5f;
-    return c;
-  }
+  long frameNumber = 0;     // frames drawn (the render loop's count, not the data set's frame)
+  float frameSeconds = 0.f;  // the last frame's time step
+  bool timedFrames = false;  // a window: frameSeconds is measured; headless: a fixed step
   // Orbit view of the space in front of the sensor: 1 m ahead, seen from above-left.
   static render::OrbitCamera defaultCamera() {
     render::OrbitCamera c;

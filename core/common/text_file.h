@@ -12,4 +12,10 @@ namespace dtf {
 // non-regular file such as a FIFO, which could block), or cannot be read.
 std::string readWholeFile(const std::filesystem::path& file);
 
+// The path checks of readWholeFile alone, for readers that open the file themselves: throws
+// InputError(file, ...) unless `file` is (or links to) a regular file. A FIFO or a device such
+// as /dev/urandom would block the reader or never end; a dangling link or a link loop is named
+// as such rather than as a missing file. `noun` completes "is a folder, not a(n) ...".
+void requireRegularFile(const std::filesystem::path& file, const std::string& noun = "file");
+
 }  // namespace dtf

@@ -121,7 +121,13 @@ std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const
           std::lock_guard<std::mutex> lock(meshWriteMutex);
           writeTriangleMesh(splitDir / (ids[i].name + ".ply"), s.mesh);
         }
-        writeSdfSamples(splitDir / (ids[i].name + ".sdf"), sampleSdf(s, options.samples, hashSeeds(ids[i].seed, 1)));
+        const fs::path samplesFile = splitDir / (ids[i].name + ".sdf");
+        if (options.sdfSamples) {
+          writeSdfSamples(samplesFile, sampleSdf(s, options.samples, hashSeeds(ids[i].seed, 1)));
+        } else {
+          std::error_code removeError;
+          fs::remove(samplesFile, removeError);
+        }
         std::lock_guard<std::mutex> lock(mutex);
         records[i] = recordJson(ids[i], s);
         ++done;

@@ -58,13 +58,17 @@ struct InstanceSetOptions {
   SdfSampleOptions samples;
   ShapeMeshOptions mesh;
   int threads = 2;  // instances generated in parallel; the output does not depend on it
+  // The .sdf files (what the field trainer and code fits read); off, an instance is its mesh and
+  // its index entry only, and a .sdf left from an earlier run under its name is removed, as it
+  // may be another shape's.
+  bool sdfSamples = true;
 };
 
 // Called after each instance is written (from worker threads, one call at a time).
 using InstanceProgress = std::function<void(int done, int total, const std::string& name)>;
 
-// Writes every instance of the split (mesh and samples; the sample seed is derived from the
-// shape seed) and merges them into DIR/instances/index.json, replacing that split's entries and
+// Writes every instance of the split (mesh and, unless options.sdfSamples is off, samples; the
+// sample seed is derived from the shape seed) and merges them into DIR/instances/index.json, replacing that split's entries and
 // keeping the others. Byte-identical output for the same arguments. Returns the instances.
 std::vector<InstanceId> writeInstanceSet(const std::filesystem::path& dir, Split split, const InstanceCounts& counts,
                                          uint64_t setSeed, const InstanceSetOptions& options = {},

@@ -1,4 +1,4 @@
-// DeepSDF-style training samples of one canonical shape (REFERENCE.md section 5): points near the
+// DeepSDF-style training samples of one canonical shape (docs/PROTOCOL.md section 7): points near the
 // surface at two perturbation scales, points uniform in the cube, each with its true signed
 // distance from the analytic SDF, and points on the surface with outward normals.
 //

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -57,6 +58,10 @@ EvalObject parseObject(const json& o, const std::string& where, EvalFileKind kin
 
   const auto t = numbers(o, "t", 3, where);
   obj.pose.t = {t[0], t[1], t[2]};
+  // The camera looks along +z: a true object at or behind its centre was never in the picture.
+  if (kind == EvalFileKind::GroundTruth && !(t[2] > 0))
+    throw InputError(where, "field \"t\" has z = " + std::to_string(t[2]) +
+                                " m: the object is at or behind the camera (z must be > 0)");
   const auto size = numbers(o, "size", 3, where);
   for (double s : size)
     if (!(s > 0)) throw InputError(where, "field \"size\" must hold 3 positive extents, got " + std::to_string(s));
@@ -102,8 +107,19 @@ std::vector<EvalFrame> parseEvalJson(const std::string& text, const std::string&
     if (!seen.insert(frame.id).second) throw InputError(where, "frame listed twice");
     if (!f.contains("objects") || !f.at("objects").is_array()) throw InputError(where, "missing array field \"objects\"");
     size_t index = 0;
+    std::map<long long, size_t> instanceOwner;  // optional "instance_id" (as in NNNN_gt.json) -> object
     for (const json& o : f.at("objects")) {
-      frame.objects.push_back(parseObject(o, where + " object " + std::to_string(index), kind));
+      const std::string objectWhere = where + " object " + std::to_string(index);
+      frame.objects.push_back(parseObject(o, objectWhere, kind));
+      if (o.contains("instance_id")) {
+        const json& id = o.at("instance_id");
+        if (!id.is_number_integer() || id.get<long long>() < 0)
+          throw InputError(objectWhere, "field \"instance_id\" must be a non-negative integer, got " + id.dump());
+        const auto [it, fresh] = instanceOwner.emplace(id.get<long long>(), index);
+        if (!fresh)
+          throw InputError(objectWhere, "field \"instance_id\" " + id.dump() + " is also object " +
+                                            std::to_string(it->second) + "'s: each instance is listed once");
+      }
       ++index;
     }
     frames.push_back(std::move(frame));

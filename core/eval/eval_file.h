@@ -18,7 +18,9 @@ enum class EvalFileKind { GroundTruth, Prediction };
 // Throws InputError("<file> frame <id> object <i>", ...) for: bad JSON, a missing or mistyped
 // field, an unknown category, an R that is not a rotation (|R R^T - I| or |det R - 1| above
 // 1e-3: R must carry no scale, the size does), a size that is not positive, a score outside
-// 0..1, duplicate frame ids. R is re-orthonormalised (nearest rotation) after the check.
+// 0..1, duplicate frame ids, a ground-truth object at or behind the camera (t.z <= 0), and an
+// optional "instance_id" that is negative or repeated within a frame. R is re-orthonormalised
+// (nearest rotation) after the check.
 std::vector<EvalFrame> parseEvalJson(const std::string& text, const std::string& fileName, EvalFileKind kind);
 std::vector<EvalFrame> readEvalFile(const std::filesystem::path& file, EvalFileKind kind);
 

@@ -1,5 +1,5 @@
 // Greedy matching of one frame's predictions to its ground truths of one category by 3D IoU, the
-// NOCS way (REFERENCE.md section 4).
+// NOCS way (docs/PROTOCOL.md section 5).
 #pragma once
 #include <Eigen/Core>
 #include <vector>

@@ -120,9 +120,9 @@ NocsMetrics evaluateNocs(const std::vector<EvalFrame>& truths, const std::vector
     out.perCategory[c] = cm;
   }
   for (int m = 0; m < kNumMetrics; ++m) {
-    double sum = 0;
-    for (const auto& [c, cm] : out.perCategory) sum += cm.ap[m];
-    out.mAP[m] = out.perCategory.empty() ? 0 : sum / static_cast<double>(out.perCategory.size());
+    std::vector<std::pair<size_t, double>> apByCategory;
+    for (const auto& [c, cm] : out.perCategory) apByCategory.emplace_back(cm.numTruths, cm.ap[m]);
+    out.mAP[m] = meanOverCategoriesWithTruth(apByCategory).value_or(0);
   }
   return out;
 }

@@ -1,4 +1,4 @@
-// The NOCS evaluation protocol end to end (REFERENCE.md section 4): per-frame, per-category
+// The NOCS evaluation protocol end to end (docs/PROTOCOL.md sections 3-5): per-frame, per-category
 // matching at each threshold, VOC all-point AP per category, mAP over the categories that have
 // ground truth. What `dtf metrics` computes.
 #pragma once

@@ -24,4 +24,13 @@ double vocAveragePrecision(std::vector<ScoredMatch> matches, size_t numGroundTru
   return ap;
 }
 
+std::optional<double> meanOverCategoriesWithTruth(const std::vector<std::pair<size_t, double>>& perCategory) {
+  double sum = 0;
+  size_t counted = 0;
+  for (const auto& [numTruth, ap] : perCategory)
+    if (numTruth > 0) sum += ap, ++counted;
+  if (counted == 0) return std::nullopt;
+  return sum / static_cast<double>(counted);
+}
+
 }  // namespace dtf

@@ -35,6 +35,15 @@ class FloatReader {
   std::string where_;
 };
 
+// A NaN or an infinity anywhere turns every distance the field gives into NaN.
+template <typename Matrix>
+void requireFinite(const Matrix& m, const std::string& where, const std::string& what) {
+  if (m.allFinite()) return;
+  const long bad = static_cast<long>(m.size() - m.array().isFinite().count());
+  throw InputError(where, what + " holds " + std::to_string(bad) + " non-finite value(s) (NaN or infinity) of " +
+                              std::to_string(m.size()) + ": the weights are corrupt");
+}
+
 MlpWeights readMlp(const nlohmann::json& net, FloatReader& floats, const std::string& where, const std::string& name) {
   MlpWeights mlp;
   mlp.codeDim = net.at("code_dim").get<int>();
@@ -56,8 +65,8 @@ MlpWeights readMlp(const nlohmann::json& net, FloatReader& floats, const std::st
     Eigen::VectorXf b(out);
     floats.read(w.data(), static_cast<size_t>(w.size()), name + " layer " + std::to_string(i) + " weight");
     floats.read(b.data(), static_cast<size_t>(b.size()), name + " layer " + std::to_string(i) + " bias");
-    if (!w.allFinite() || !b.allFinite())
-      throw InputError(where, name + " layer " + std::to_string(i) + ": weights are not finite");
+    requireFinite(w, where, name + " layer " + std::to_string(i) + " weight");
+    requireFinite(b, where, name + " layer " + std::to_string(i) + " bias");
     mlp.weights.push_back(std::move(w));
     mlp.biases.push_back(std::move(b));
     previous = out;
@@ -65,10 +74,17 @@ MlpWeights readMlp(const nlohmann::json& net, FloatReader& floats, const std::st
   return mlp;
 }
 
-RowMatrix readCodes(FloatReader& floats, long rows, long cols, const std::string& what) {
+RowMatrix readCodes(FloatReader& floats, long rows, long cols, const std::string& what, const std::string& where) {
   RowMatrix m(rows, cols);
   floats.read(m.data(), static_cast<size_t>(m.size()), what);
+  requireFinite(m, where, what);
   return m;
+}
+
+bool allZero(const MlpWeights& mlp) {
+  for (size_t i = 0; i < mlp.weights.size(); ++i)
+    if (!mlp.weights[i].isZero(0) || !mlp.biases[i].isZero(0)) return false;
+  return true;
 }
 
 }  // namespace
@@ -129,11 +145,14 @@ FieldWeights parseFieldWeights(const std::string& bytes, const std::string& wher
     throw InputError(where, std::string("header: ") + e.what());
   }
   const long instances = static_cast<long>(w.instanceNames.size());
-  w.categoryCodes = readCodes(floats, kNumCategories, w.templateNet.codeDim, "category codes g");
-  w.templateCodes = readCodes(floats, instances, w.templateNet.codeDim, "instance codes z");
-  w.deformCodes = readCodes(floats, instances, w.deformNet.codeDim, "deformation codes v");
+  w.categoryCodes = readCodes(floats, kNumCategories, w.templateNet.codeDim, "category codes g", where);
+  w.templateCodes = readCodes(floats, instances, w.templateNet.codeDim, "instance codes z", where);
+  w.deformCodes = readCodes(floats, instances, w.deformNet.codeDim, "deformation codes v", where);
   if (floats.remaining() != 0)
     throw InputError(where, std::to_string(floats.remaining()) + " bytes after the last tensor: the header does not describe this file");
+  // A template network of zeros gives the distance 0 everywhere: no surface, whatever the code.
+  if (allZero(w.templateNet))
+    throw InputError(where, "every weight of the template network is zero: a blank or wiped model, not a trained one");
   return w;
 }
 

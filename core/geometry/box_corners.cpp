@@ -12,4 +12,16 @@ Eigen::Matrix<double, 3, 8> boxCorners(const ObjectPose& pose) {
   return corners;
 }
 
+const std::array<std::array<int, 2>, 12>& boxCornerEdges() {
+  static const std::array<std::array<int, 2>, 12> edges = [] {
+    std::array<std::array<int, 2>, 12> list{};
+    int n = 0;
+    for (int i = 0; i < 8; ++i)
+      for (int bit = 1; bit < 8; bit <<= 1)
+        if (!(i & bit)) list[n++] = {i, i | bit};
+    return list;
+  }();
+  return edges;
+}
+
 }  // namespace dtf

@@ -1,4 +1,4 @@
-// 3D IoU of two object boxes in the three variants found in the literature (REFERENCE.md
+// 3D IoU of two object boxes in the three variants found in the literature (docs/PROTOCOL.md
 // section 4), so that numbers can be compared with published ones and with the true overlap.
 #pragma once
 #include <optional>

@@ -19,7 +19,7 @@ struct CameraIntrinsics {
   // Camera-frame point of pixel (u, v) at depth z metres.
   Eigen::Vector3d backProject(double u, double v, double z) const { return {(u - cx) * z / fx, (v - cy) * z / fy, z}; }
 
-  // CAMERA25 (synthetic) and REAL275 intrinsics, 640x480 (REFERENCE.md section 3).
+  // CAMERA25 (synthetic) and REAL275 intrinsics, 640x480 (docs/PROTOCOL.md section 1).
   static CameraIntrinsics camera25() { return {577.5, 577.5, 319.5, 239.5, 640, 480}; }
   static CameraIntrinsics real275() { return {591.0125, 590.16775, 322.525, 244.11084, 640, 480}; }
 };

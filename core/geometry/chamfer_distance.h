@@ -1,4 +1,4 @@
-// Chamfer distance as the shape-reconstruction protocol defines it (REFERENCE.md section 4): mean
+// Chamfer distance as the shape-reconstruction protocol defines it (docs/PROTOCOL.md section 6): mean
 // over each set of the SQUARED distance to the nearest point of the other set, the two means
 // summed. Nearest neighbours through a k-d tree (nanoflann), so 30,000-point dense variants are
 // cheap too.

@@ -1,5 +1,5 @@
 // Farthest-point subsampling: repeatedly takes the point farthest from those already taken, which
-// covers a surface more evenly than random picks (and lowers the Chamfer floor, REFERENCE.md 4).
+// covers a surface more evenly than random picks (and lowers the Chamfer floor, docs/PROTOCOL.md section 6).
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Rotation and translation errors as the NOCS protocol measures them (REFERENCE.md section 4).
+// Rotation and translation errors as the NOCS protocol measures them (docs/PROTOCOL.md section 3).
 #pragma once
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-// The NOCS coordinate map (coord.png) encoding (REFERENCE.md section 3), shared by the data
+// The NOCS coordinate map (coord.png) encoding (docs/PROTOCOL.md section 1), shared by the data
 // generator and the frame reader. Stored: 8-bit BGR; decoded: per pixel the point's NOCS
 // coordinate in the canonical object frame, each component in [-0.5, 0.5]:
 //   x = R / 255 - 0.5,   y = G / 255 - 0.5,   z = (1 - B / 255) - 0.5

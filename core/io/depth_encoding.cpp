@@ -1,10 +1,14 @@
 #include "core/io/depth_encoding.h"
 
+#include <algorithm>
+
 #include "core/common/error.h"
 
 namespace dtf {
 
 namespace {
+constexpr uint16_t kCameraBackgroundMm = 32001;
+
 std::string describe(const cv::Mat& m) {
   const char* depth = m.depth() == CV_8U ? "8-bit" : m.depth() == CV_16U ? "16-bit" : m.depth() == CV_32F ? "float" : "other";
   return std::string(depth) + " " + std::to_string(m.channels()) + "-channel";
@@ -25,11 +29,36 @@ cv::Mat decodeDepthMm(const cv::Mat& raw, const std::string& where) {
   if (detectDepthEncoding(raw, where) == DepthEncoding::Uint16Mm) return raw.clone();
   cv::Mat depth(raw.rows, raw.cols, CV_16UC1);
   const int n = raw.channels();
+  size_t unusedSet = 0, readings = 0, far = 0;
+  int unusedMax = 0;
   for (int v = 0; v < raw.rows; ++v) {
     const uint8_t* in = raw.ptr<uint8_t>(v);
     uint16_t* out = depth.ptr<uint16_t>(v);
-    for (int u = 0; u < raw.cols; ++u) out[u] = static_cast<uint16_t>(in[n * u + 1] * 256 + in[n * u + 2]);
+    for (int u = 0; u < raw.cols; ++u) {
+      const uint8_t* p = in + n * u;
+      if (p[0] != 0) {
+        ++unusedSet;
+        unusedMax = std::max<int>(unusedMax, p[0]);
+      }
+      out[u] = static_cast<uint16_t>(p[1] * 256 + p[2]);
+      // 32001 is what CAMERA25 stores where nothing was rendered: no reading, as the NOCS
+      // loader reads it. 65535 is the saturation value (a hole too, later in the reader).
+      if (out[u] == kCameraBackgroundMm) out[u] = 0;
+      if (out[u] != 0 && out[u] != 65535) {
+        ++readings;
+        if (out[u] > kMaxPlausibleDepthMm) ++far;
+      }
+    }
   }
+  const std::string layout = "CAMERA-encoded depth has depth = G * 256 + R millimetres and B = 0";
+  if (unusedSet > 0)
+    throw InputError(where, "3-channel 8-bit image whose first (B) channel is not zero at " + std::to_string(unusedSet) +
+                                " of " + std::to_string(raw.total()) + " pixels (up to " + std::to_string(unusedMax) +
+                                "): a colour picture, not depth (" + layout + "; REAL depth is 16-bit 1-channel)");
+  if (2 * far > readings)
+    throw InputError(where, "3-channel 8-bit image that decodes to depths beyond " +
+                                std::to_string(kMaxPlausibleDepthMm / 1000) + " m at " + std::to_string(far) + " of " +
+                                std::to_string(readings) + " readings: not plausible depth (" + layout + ")");
   return depth;
 }
 

@@ -50,6 +50,9 @@ GtObject objectFromJson(const json& o, const std::string& where) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(g.pose.R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   g.pose.R = svd.matrixU() * svd.matrixV().transpose();
   g.pose.t = Eigen::Vector3d(t[0], t[1], t[2]);
+  // The camera looks along +z: nothing at or behind its centre can be in the picture.
+  if (!(t[2] > 0))
+    throw InputError(where + " field t", "z = " + std::to_string(t[2]) + " m puts the object at or behind the camera (z must be > 0)");
   g.pose.size = Eigen::Vector3d(s[0], s[1], s[2]);
   if (g.pose.size.minCoeff() <= 0) throw InputError(where + " field size", "extents must be positive");
   if (o.contains("handle_visible")) {
@@ -61,6 +64,9 @@ GtObject objectFromJson(const json& o, const std::string& where) {
   if (o.contains("instance_id")) {
     if (!o["instance_id"].is_number_integer()) throw InputError(where + " field instance_id", "must be an integer");
     g.instanceId = o["instance_id"].get<int>();
+    if (g.instanceId < 0 || g.instanceId > 254)
+      throw InputError(where + " field instance_id", std::to_string(g.instanceId) +
+                                                         " is not a mask id (0..254; 255 is the background)");
   }
   if (o.contains("model")) {
     if (!o["model"].is_string()) throw InputError(where + " field model", "must be a string");
@@ -75,8 +81,15 @@ std::vector<GtObject> gtObjectsFromJson(const json& j, const std::string& where)
   if (!j.is_object() || !j.contains("objects") || !j["objects"].is_array())
     throw InputError(where, "expected {\"objects\": [...]}");
   std::vector<GtObject> objects;
-  for (size_t i = 0; i < j["objects"].size(); ++i)
-    objects.push_back(objectFromJson(j["objects"][i], where + " object " + std::to_string(i)));
+  for (size_t i = 0; i < j["objects"].size(); ++i) {
+    const std::string at = where + " object " + std::to_string(i);
+    objects.push_back(objectFromJson(j["objects"][i], at));
+    const int id = objects.back().instanceId;
+    for (size_t k = 0; id >= 0 && k + 1 < objects.size(); ++k)
+      if (objects[k].instanceId == id)
+        throw InputError(at + " field instance_id", std::to_string(id) + " is also object " + std::to_string(k) +
+                                                        "'s: each instance is annotated once");
+  }
   return objects;
 }
 

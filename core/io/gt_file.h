@@ -16,7 +16,8 @@ namespace dtf {
 
 // Throws InputError "file object N[ field]" for bad JSON, a missing field, an unknown category,
 // an R that is not a rotation (|R^T R - I| or |det R - 1| above 1e-3; R is then snapped to the
-// nearest rotation), non-finite t, a size <= 0, or a mug without handle_visible.
+// nearest rotation), non-finite t, t.z <= 0 (at or behind the camera), a size <= 0, a mug without
+// handle_visible, an instance_id outside the mask's 0..254, or one given to two objects.
 std::vector<GtObject> readGtFile(const std::filesystem::path& file);
 
 // The same on parsed JSON; `where` names the source in errors.

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 
 namespace dtf {
 
@@ -17,16 +18,20 @@ bool hasPngSignature(const std::vector<unsigned char>& bytes) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   return bytes.size() >= 8 && std::equal(kSignature, kSignature + 8, bytes.begin());
 }
+bool hasJpegSignature(const std::vector<unsigned char>& bytes) {
+  return bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
+}
 }  // namespace
 
-cv::Mat readImageFile(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw InputError(file.string(), "file not found");
-  if (fs::is_directory(file, ec)) throw InputError(file.string(), "is a folder, not an image");
+cv::Mat readImageFile(const fs::path& file, ImageFormat* format) {
+  // Before opening: a FIFO would block the read and /dev/urandom would never end.
+  requireRegularFile(file, "image");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "cannot be opened for reading");
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throw InputError(file.string(), "empty file (0 bytes)");
+  if (format)
+    *format = hasPngSignature(bytes) ? ImageFormat::Png : hasJpegSignature(bytes) ? ImageFormat::Jpeg : ImageFormat::Other;
   // Decoding from memory (not cv::imread) so that the failure can be told apart from a missing file.
   cv::Mat image;
   try {

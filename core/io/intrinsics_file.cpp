@@ -68,7 +68,10 @@ fs::path findIntrinsicsFile(const fs::path& folder) {
   if (!dir.empty() && !dir.has_filename()) dir = dir.parent_path();  // "a/b/" -> "a/b"
   while (!dir.empty()) {
     fs::path candidate = dir / "intrinsics.json";
-    if (fs::is_regular_file(candidate, ec)) return candidate;
+    // Anything under the name counts (a folder, a dangling link, a link loop, a FIFO, a link to
+    // /dev/zero): readIntrinsicsFile then says what is wrong with it. Falling back to a preset
+    // camera instead would give silently wrong poses.
+    if (fs::exists(fs::symlink_status(candidate, ec))) return candidate;
     if (dir == dir.root_path() || dir.parent_path() == dir) break;
     dir = dir.parent_path();
   }

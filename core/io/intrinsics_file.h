@@ -26,6 +26,8 @@ CameraIntrinsics readIntrinsicsFile(const std::filesystem::path& file);
 void validateIntrinsics(const CameraIntrinsics& k, const std::string& where);
 
 // The nearest intrinsics.json in `folder` or one of its parents; empty path when there is none.
+// Whatever has that name counts, readable or not (a folder, a broken link): only a truly absent
+// file lets the NOCS presets apply.
 std::filesystem::path findIntrinsicsFile(const std::filesystem::path& folder);
 
 // Atomic write of the six fields (validated first).

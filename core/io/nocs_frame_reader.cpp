@@ -104,7 +104,13 @@ RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& optio
                     metaFile = prefix + "_meta.txt", gtFile = prefix + "_gt.json";
 
   frame.colorBgr = readColor(colorFile, &frame.colorFileChannels);
-  cv::Mat rawDepth = readImageFile(depthFile);
+  ImageFormat depthFormat = ImageFormat::Other;
+  cv::Mat rawDepth = readImageFile(depthFile, &depthFormat);
+  // Lossy compression scrambles both encodings (a changed high byte is metres off), so a JPEG,
+  // whatever its name, is a photo or a ruined depth map.
+  if (depthFormat == ImageFormat::Jpeg)
+    throw InputError(depthFile, "holds JPEG data: depth must be a lossless PNG (16-bit millimetres, or CAMERA's "
+                                "3-channel encoding), and JPEG compression destroys depth values");
   DepthEncoding encoding = detectDepthEncoding(rawDepth, depthFile);
   frame.depthMm = decodeDepthMm(rawDepth, depthFile);
   const cv::Mat saturated = frame.depthMm == 65535;

@@ -1,4 +1,4 @@
-// Reading RGB-D frames in the NOCS layout (REFERENCE.md section 3, docs/ARCHITECTURE.md):
+// Reading RGB-D frames in the NOCS layout (docs/PROTOCOL.md section 1, docs/ARCHITECTURE.md):
 // DIR/NNNN_color.png, _depth.png (either depth encoding, detected from the image), _mask.png,
 // _coord.png (optional), _meta.txt, _gt.json (optional), with the camera from the nearest
 // intrinsics.json in DIR or above, else the CAMERA25 preset for 3-channel depth and the REAL275

@@ -14,23 +14,26 @@ namespace dtf::nets {
 nlohmann::json DetectorEvaluation::toJson() const {
   nlohmann::json j;
   nlohmann::json perCategory = nlohmann::json::object();
-  double apSum = 0, iouSum = 0, errSum = 0, normSum = 0;
+  std::vector<std::pair<size_t, double>> apByCategory;
+  double iouSum = 0, errSum = 0, normSum = 0;
   int iouCats = 0, codeCats = 0;
   for (int i = 0; i < 6; ++i) {
     const auto& s = categories[i];
     nlohmann::json c = {{"ground_truths", s.groundTruths}, {"detections", s.detections}, {"hits", s.hits},
-                        {"ap", s.ap}, {"missed_as_other_category", s.missedAsOtherCategory}};
+                        {"ap", s.groundTruths ? nlohmann::json(s.ap) : nlohmann::json(nullptr)},
+                        {"missed_as_other_category", s.missedAsOtherCategory}};
     c["mean_mask_iou"] = s.hits ? nlohmann::json(s.meanMaskIou) : nlohmann::json(nullptr);
     c["code_count"] = s.codeCount;
     c["mean_code_error_l2"] = s.codeCount ? nlohmann::json(s.meanCodeError) : nlohmann::json(nullptr);
     c["mean_reference_code_norm"] = s.codeCount ? nlohmann::json(s.meanReferenceNorm) : nlohmann::json(nullptr);
     perCategory[categoryName(kCategories[i])] = c;
-    apSum += s.ap;
+    apByCategory.emplace_back(static_cast<size_t>(s.groundTruths), s.ap);
     if (s.hits) iouSum += s.meanMaskIou, ++iouCats;
     if (s.codeCount) errSum += s.meanCodeError, normSum += s.meanReferenceNorm, ++codeCats;
   }
   j["categories"] = perCategory;
-  j["mean"] = {{"ap", apSum / 6},
+  const std::optional<double> meanAp = meanOverCategoriesWithTruth(apByCategory);
+  j["mean"] = {{"ap", meanAp ? nlohmann::json(*meanAp) : nlohmann::json(nullptr)},
                {"mean_mask_iou", iouCats ? nlohmann::json(iouSum / iouCats) : nlohmann::json(nullptr)},
                {"mean_code_error_l2", codeCats ? nlohmann::json(errSum / codeCats) : nlohmann::json(nullptr)},
                {"mean_reference_code_norm", codeCats ? nlohmann::json(normSum / codeCats) : nlohmann::json(nullptr)}};
@@ -38,6 +41,7 @@ nlohmann::json DetectorEvaluation::toJson() const {
   j["ms_per_frame"] = msPerFrame;
   j["network_ms_per_frame"] = networkMsPerFrame;
   j["hit_rule"] = "peak centre inside an unmatched ground-truth mask of its category; VOC all-point AP";
+  j["mean_rule"] = "over the categories with ground truth in these frames (the others have AP null)";
   return j;
 }
 

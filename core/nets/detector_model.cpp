@@ -9,6 +9,7 @@
 #include "core/nets/detector_mask_assignment.h"
 #include "core/nets/detector_peaks.h"
 #include "core/nets/detector_trainer.h"
+#include "core/nets/weights_check.h"
 
 namespace dtf::nets {
 namespace {
@@ -114,6 +115,7 @@ DetectorModel DetectorModel::load(const std::filesystem::path& dir, torch::Devic
     throw InputError(dir.string(), std::string("not a detector model folder (no ") + kConfigName + ")");
   DetectorModel m(readDetectorConfig(dir / kConfigName), device);
   loadDetectorWeights(m.net, dir / kWeightsName, device);
+  requireUsableWeights(*m.net, dir / kWeightsName);
   m.net->eval();
   return m;
 }

@@ -9,6 +9,9 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/nets/detector_losses.h"
+#include "core/nets/training_loss_plot.h"
+#include "core/nets/training_divergence.h"
+#include "core/nets/training_interrupt.h"
 
 namespace dtf::nets {
 namespace {
@@ -22,18 +25,26 @@ double learningRateAt(const DetectorConfig& c, int step) {
   return c.learningRate * f;
 }
 
-void saveCheckpoint(DetectorNet& net, torch::optim::Adam& optimizer, int step, const std::filesystem::path& file) {
+// The loss log's window in progress (sums of the steps since its last row and their count), kept in
+// the checkpoint so that a run interrupted between two rows logs the row as the uninterrupted one.
+torch::Tensor windowTensor(const DetectorLogRow& sums, int count) {
+  return torch::tensor(std::vector<double>{sums.total, sums.heatmap, sums.code, sums.seg, double(count)}, torch::kDouble);
+}
+
+void saveCheckpoint(DetectorNet& net, torch::optim::Adam& optimizer, int step, const DetectorLogRow& windowSums,
+                    int windowCount, const std::filesystem::path& file) {
   torch::serialize::OutputArchive archive, netArchive, optArchive;
   net->save(netArchive);
   optimizer.save(optArchive);
   archive.write("net", netArchive);
   archive.write("optimizer", optArchive);
   archive.write("step", torch::tensor(static_cast<int64_t>(step)));
+  archive.write("window", windowTensor(windowSums, windowCount));
   writeFileAtomically(file, [&](const std::filesystem::path& tmp) { archive.save_to(tmp.string()); });
 }
 
 int loadCheckpoint(DetectorNet& net, torch::optim::Adam& optimizer, const std::filesystem::path& file,
-                   torch::Device device) {
+                   torch::Device device, DetectorLogRow& windowSums, int& windowCount) {
   try {
     torch::serialize::InputArchive archive, netArchive, optArchive;
     archive.load_from(file.string(), device);
@@ -43,6 +54,15 @@ int loadCheckpoint(DetectorNet& net, torch::optim::Adam& optimizer, const std::f
     optimizer.load(optArchive);
     torch::Tensor step;
     archive.read("step", step);
+    torch::Tensor window;
+    if (archive.try_read("window", window) && window.numel() == 5) {  // absent in older checkpoints
+      window = window.to(torch::kCPU, torch::kDouble);
+      windowSums.total = window[0].item<double>();
+      windowSums.heatmap = window[1].item<double>();
+      windowSums.code = window[2].item<double>();
+      windowSums.seg = window[3].item<double>();
+      windowCount = static_cast<int>(window[4].item<double>());
+    }
     return static_cast<int>(step.item<int64_t>());
   } catch (const c10::Error& e) {
     throw InputError(file.string(), std::string("not a detector checkpoint of this configuration: ") + e.what_without_backtrace());
@@ -79,6 +99,19 @@ std::vector<DetectorLogRow> readDetectorLog(const std::filesystem::path& file) {
     rows.push_back(r);
   }
   return rows;
+}
+
+void writeDetectorLossCurve(const std::filesystem::path& png, const std::vector<DetectorLogRow>& rows) {
+  std::vector<LossSeries> series(4);
+  series[0].name = "total";
+  series[1].name = "heatmap (focal)";
+  series[2].name = "code (L2)";
+  series[3].name = "segmentation (BCE)";
+  for (const auto& r : rows) {
+    const double v[4] = {r.total, r.heatmap, r.code, r.seg};
+    for (int i = 0; i < 4; ++i) series[i].x.push_back(r.step), series[i].y.push_back(v[i]);
+  }
+  writeLossCurvePng(png, series, "detector training loss");
 }
 
 void saveDetectorWeights(DetectorNet& net, const std::filesystem::path& file) {
@@ -128,8 +161,10 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
   const auto checkpointFile = options.checkpointDir / kCheckpointName;
   const auto logFile = options.checkpointDir / kLogName;
   int start = 0;
+  DetectorLogRow acc;  // sums over the log window in progress
+  int inInterval = 0;
   if (checkpoints && options.resume && std::filesystem::exists(checkpointFile)) {
-    start = loadCheckpoint(net, optimizer, checkpointFile, options.device);
+    start = loadCheckpoint(net, optimizer, checkpointFile, options.device, acc, inInterval);
     if (std::filesystem::exists(logFile))
       for (const auto& r : readDetectorLog(logFile))
         if (r.step <= start) report.log.push_back(r);
@@ -139,8 +174,6 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
 
   const auto t0 = std::chrono::steady_clock::now();
   auto intervalStart = t0;
-  DetectorLogRow acc;
-  int inInterval = 0;
   DetectorLogRow latest = report.log.empty() ? DetectorLogRow{} : report.log.back();
   for (int step = start; step < config.steps; ++step) {
     // Seeded per step, so that a resumed run draws the batches the uninterrupted one would have.
@@ -155,13 +188,21 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
     optimizer.zero_grad();
     DetectorOutput out = net->forward(batch.color, batch.depth);
     DetectorLosses l = detectorLosses(out, batch.heatmap, batch.codes, batch.codeWeight, batch.segmentation, config);
+    // Read before the optimiser step: a non-finite loss stops the run with the weights of the last
+    // finite step.
+    const double total = l.total.item<double>(), heatmap = l.heatmap.item<double>(), code = l.code.item<double>(),
+                 seg = l.seg.item<double>();
+    if (!std::isfinite(total))
+      checkLossFinite("step " + std::to_string(step + 1) + " of " + std::to_string(config.steps),
+                      {{"heatmap", heatmap}, {"code", code}, {"segmentation", seg}, {"total", total}},
+                      divergenceHint(lr, checkpoints && std::filesystem::exists(checkpointFile) ? checkpointFile.string() : ""));
     l.total.backward();
     optimizer.step();
 
-    acc.total += l.total.item<double>();
-    acc.heatmap += l.heatmap.item<double>();
-    acc.code += l.code.item<double>();
-    acc.seg += l.seg.item<double>();
+    acc.total += total;
+    acc.heatmap += heatmap;
+    acc.code += code;
+    acc.seg += seg;
     ++inInterval;
     const int done = step + 1;
     if (done % config.logEvery == 0 || done == config.steps) {
@@ -181,12 +222,22 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
       inInterval = 0;
       intervalStart = now;
     }
-    if (checkpoints && (done % config.checkpointEvery == 0 || done == config.steps)) {
-      saveCheckpoint(net, optimizer, done, checkpointFile);
+    const bool checkpointed = checkpoints && (done % config.checkpointEvery == 0 || done == config.steps);
+    if (checkpointed) {
+      saveCheckpoint(net, optimizer, done, acc, inInterval, checkpointFile);
       writeDetectorLog(logFile, report.log);
     }
     if (options.onStep) options.onStep(done, config.steps, latest);
     if (options.stopAfterStep > 0 && done >= options.stopAfterStep) break;
+    if (trainingInterruptRequested() && done < config.steps) {
+      if (checkpoints && !checkpointed) {
+        saveCheckpoint(net, optimizer, done, acc, inInterval, checkpointFile);
+        writeDetectorLog(logFile, report.log);
+      }
+      report.interrupted = true;
+      report.stoppedAt = done;
+      break;
+    }
   }
   report.steps = config.steps;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

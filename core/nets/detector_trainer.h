@@ -34,10 +34,15 @@ struct DetectorTrainingOptions {
 
 struct DetectorTrainingReport {
   int steps = 0, resumedFrom = 0;
+  // Ended early by SIGINT/SIGTERM (training_interrupt.h) after the checkpoint of step stoppedAt.
+  bool interrupted = false;
+  int stoppedAt = 0;
   double seconds = 0;  // of this run (not counting a resumed run's earlier part)
   std::vector<DetectorLogRow> log;
 };
 
+// Throws TrainingDiverged (training_divergence.h) when a loss turns NaN; stops after the step in
+// progress, with a checkpoint, when trainingInterruptRequested() (training_interrupt.h).
 DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<DetectorFrame>& frames,
                                      const DetectorConfig& config, const DetectorTrainingOptions& options);
 
@@ -45,6 +50,9 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
 // (for resuming). Throws InputError naming the file on a malformed line.
 void writeDetectorLog(const std::filesystem::path& file, const std::vector<DetectorLogRow>& rows);
 std::vector<DetectorLogRow> readDetectorLog(const std::filesystem::path& file);
+
+// The loss curve PNG of the log: total, heatmap, code and segmentation losses.
+void writeDetectorLossCurve(const std::filesystem::path& png, const std::vector<DetectorLogRow>& rows);
 
 // Weights alone (the shipped model), atomic write; the reader checks every tensor's shape.
 void saveDetectorWeights(DetectorNet& net, const std::filesystem::path& file);

@@ -36,7 +36,7 @@ CodeFitData fitDataFromObservedPoints(const std::vector<Eigen::Vector3f>& points
 }
 
 CodeFitResult fitCode(FieldModel& model, Category category, FitTarget target, const CodeFitData& data,
-                      torch::Device device, uint32_t seed) {
+                      torch::Device device, uint32_t seed, const CodeFitProgress& progress) {
   if (data.points.empty()) throw std::invalid_argument("fitCode: no points to fit");
   auto start = std::chrono::steady_clock::now();
   const FieldConfig& cfg = model.net->config;
@@ -76,6 +76,7 @@ CodeFitResult fitCode(FieldModel& model, Category category, FitTarget target, co
     loss.backward();
     optimizer.step();
     last = dataLoss.item<double>();
+    if (progress) progress(step + 1, cfg.inferenceSteps);
   }
   CodeFitResult r;
   torch::Tensor c = code.detach().to(torch::kCPU).contiguous().reshape({-1});
@@ -93,12 +94,16 @@ CodeFitResult fitCode(FieldModel& model, Category category, FitTarget target, co
 }
 
 CodeFitResult fitCodeAnyCategory(FieldModel& model, FitTarget target, const CodeFitData& data, torch::Device device,
-                                 uint32_t seed) {
+                                 uint32_t seed, const CodeFitProgress& progress) {
   CodeFitResult best;
   bool have = false;
   double ms = 0;
-  for (Category c : kCategories) {
-    CodeFitResult r = fitCode(model, c, target, data, device, seed);
+  const int steps = model.net->config.inferenceSteps, all = steps * static_cast<int>(kCategories.size());
+  for (size_t k = 0; k < kCategories.size(); ++k) {
+    const Category c = kCategories[k];
+    CodeFitProgress each;
+    if (progress) each = [&](int done, int) { progress(static_cast<int>(k) * steps + done, all); };
+    CodeFitResult r = fitCode(model, c, target, data, device, seed, each);
     ms += r.milliseconds;
     if (!have || r.finalLoss < best.finalLoss) best = r, have = true;
   }

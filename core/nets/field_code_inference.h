@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -41,13 +42,17 @@ struct CodeFitResult {
 // code z without deformation (the paper's Table 3 case 2). Starts from v = 0 / z = g_category.
 enum class FitTarget { DeformationCode, TemplateCode };
 
+// Called after each optimisation step with the steps done and the steps in all (for progress).
+using CodeFitProgress = std::function<void(int done, int total)>;
+
 // Steps, points per step, learning rate and code regulariser from the model's config.
 CodeFitResult fitCode(FieldModel& model, Category category, FitTarget target, const CodeFitData& data,
-                      torch::Device device = torch::kCPU, uint32_t seed = 1);
+                      torch::Device device = torch::kCPU, uint32_t seed = 1, const CodeFitProgress& progress = {});
 
 // Tries every category and keeps the lowest final loss (6x the cost); for `dtf field fit`
-// without --category.
+// without --category. progress counts the steps of all six fits.
 CodeFitResult fitCodeAnyCategory(FieldModel& model, FitTarget target, const CodeFitData& data,
-                                 torch::Device device = torch::kCPU, uint32_t seed = 1);
+                                 torch::Device device = torch::kCPU, uint32_t seed = 1,
+                                 const CodeFitProgress& progress = {});
 
 }  // namespace dtf::nets

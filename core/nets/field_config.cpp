@@ -6,6 +6,7 @@
 
 #include "core/common/error.h"
 #include "core/common/json_file.h"
+#include "core/nets/training_learning_rate.h"
 
 namespace dtf::nets {
 namespace {
@@ -83,6 +84,12 @@ FieldConfig fieldConfigFromJson(const nlohmann::json& j, const std::string& wher
   if (c.sdfClamp <= 0) throw InputError(where, "field 'sdf_clamp' must be positive");
   if (c.surfaceFraction < 0 || c.surfaceFraction > 1)
     throw InputError(where, "field 'surface_fraction' must be in [0, 1]");
+  checkLearningRate(c.stage1NetLr, "stage1_net_lr", where);
+  checkLearningRate(c.stage1CodeLr, "stage1_code_lr", where);
+  checkLearningRate(c.stage2NetLr, "stage2_net_lr", where);
+  checkLearningRate(c.stage2CodeLr, "stage2_code_lr", where);
+  checkLearningRate(c.templateFineTuneLr, "template_fine_tune_lr", where, true);
+  checkLearningRate(c.inferenceLr, "inference_lr", where);
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json_file.h"
+#include "core/nets/weights_check.h"
 
 namespace dtf::nets {
 namespace {
@@ -92,6 +93,7 @@ void loadModuleState(torch::nn::Module& module, const std::filesystem::path& fil
       throw InputError(file.string(), s.str());
     }
   }
+  requireUsableWeights(module, file);
   module.to(device);
 }
 

@@ -24,7 +24,8 @@ void saveFieldModel(FieldModel& model, const std::filesystem::path& dir, const n
 FieldModel loadFieldModel(const std::filesystem::path& dir, torch::Device device = torch::kCPU,
                           const std::string& manifestName = "manifest.json");
 
-// Module state alone (used by checkpoints): atomic write, and a read that checks every tensor's shape.
+// Module state alone (used by checkpoints): atomic write, and a read that checks every tensor's
+// shape and refuses non-finite or all-zero weights (requireUsableWeights).
 void saveModuleState(torch::nn::Module& module, const std::filesystem::path& file);
 void loadModuleState(torch::nn::Module& module, const std::filesystem::path& file, torch::Device device);
 

@@ -1,5 +1,5 @@
 // The shape benchmark of issue 5 (`dtf field eval`): on unseen test instances, the Chamfer
-// distance (x 1e3, protocol of REFERENCE.md section 4) between the truth and
+// distance (x 1e3, docs/PROTOCOL.md section 6) between the truth and
 //   template_only  the category template g_i, no deformation,
 //   deepsdf        a DeepSDF-style code z fitted through T alone (the paper's Table 3 case 2),
 //   field          a deformation code v fitted through the full field,

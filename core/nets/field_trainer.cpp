@@ -1,13 +1,19 @@
 #include "core/nets/field_trainer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 #include "core/nets/field_batch_sampler.h"
 #include "core/nets/field_model_io.h"
+#include "core/nets/training_divergence.h"
+#include "core/nets/training_interrupt.h"
+#include "core/nets/training_loss_plot.h"
 
 namespace dtf::nets {
 namespace {
@@ -38,6 +44,13 @@ std::vector<LossRow> logFromJson(const nlohmann::json& a) {
   return log;
 }
 
+// The loss log's window in progress (the steps since its last row), kept in the checkpoint so that
+// a run interrupted between two rows logs the row as the uninterrupted run would.
+struct LossWindow {
+  double loss = 0, sdf = 0;
+  int count = 0;
+};
+
 class StageRunner {
  public:
   StageRunner(FieldModel& model, const FieldBatchSampler& sampler, const FieldTrainingOptions& options,
@@ -45,10 +58,20 @@ class StageRunner {
       : model_(model), net_(*model.net), cfg_(model.net->config), sampler_(sampler), options_(options), report_(report) {}
 
   bool stopped() const { return stopped_; }
+  bool interrupted() const { return interrupted_; }
+  int stoppedStage() const { return stoppedStage_; }
+  int stoppedStep() const { return stoppedStep_; }
+  void resumeWindow(const LossWindow& w) { window_ = w; }
 
   void run(int stage, int startStep) {
     const int steps = stage == 1 ? cfg_.stage1Steps : cfg_.stage2Steps;
     if (stopped_ || startStep >= steps) return;
+    if (trainingInterruptRequested()) {  // arrived at the end of the previous stage
+      stopped_ = interrupted_ = true;
+      stoppedStage_ = stage == 2 && startStep == 0 ? 1 : stage;
+      stoppedStep_ = stage == 2 && startStep == 0 ? cfg_.stage1Steps : startStep;
+      return;
+    }
     auto optimizer = makeOptimizer(stage);
     Checkpoint ck{options_.checkpointDir};
     if (startStep > 0) {
@@ -68,8 +91,7 @@ class StageRunner {
     const int64_t pointsPerStep = static_cast<int64_t>(cfg_.instancesPerStep) * cfg_.pointsPerInstance;
     const double previous = report_.stageSeconds[stage - 1];
     auto start = Clock::now();
-    double windowLoss = 0, windowSdf = 0;
-    int windowCount = 0;
+    if (startStep == 0) window_ = LossWindow{};
     net_.train();
     for (int step = startStep + 1; step <= steps; ++step) {
       for (size_t g = 0; g < baseLr.size(); ++g)
@@ -81,19 +103,23 @@ class StageRunner {
       FieldBatch batch = sampler_.sample(cfg_.instancesPerStep, cfg_.pointsPerInstance, cfg_.surfaceFraction);
       optimizer->zero_grad();
       torch::Tensor sdfLoss, loss;
+      // The terms besides the SDF's, read only to name the one that turned non-finite.
+      std::vector<std::pair<std::string, torch::Tensor>> terms;
       if (stage == 1) {
         torch::Tensor z = net_.templateCodes.index_select(0, batch.instance);
         sdfLoss = clampedL1(net_.templateSdf(batch.points, z), batch.sdf, cfg_.sdfClamp);
         torch::Tensor reg = net_.templateCodes.index_select(0, batch.batchInstances).pow(2).sum(1).mean();
         loss = sdfLoss + cfg_.codeRegularization * reg;
+        terms = {{"code regularisation", reg}};
       } else {
         torch::Tensor g = net_.categoryCodes.index_select(0, catIdx.index_select(0, batch.instance));
         torch::Tensor v = net_.deformCodes.index_select(0, batch.instance);
         DeformedSdf out = net_.deformedSdf(batch.points, v, g);
         sdfLoss = clampedL1(out.sdf, batch.sdf, cfg_.sdfClamp);
         torch::Tensor reg = net_.deformCodes.index_select(0, batch.batchInstances).pow(2).sum(1).mean();
-        loss = sdfLoss + cfg_.codeRegularization * reg + cfg_.correctionWeight * out.correction.abs().mean() +
-               cfg_.offsetWeight * out.offset.pow(2).sum(1).mean();
+        torch::Tensor correction = out.correction.abs().mean(), offset = out.offset.pow(2).sum(1).mean();
+        loss = sdfLoss + cfg_.codeRegularization * reg + cfg_.correctionWeight * correction + cfg_.offsetWeight * offset;
+        terms = {{"code regularisation", reg}, {"correction", correction}, {"offset", offset}};
         if (cfg_.smoothnessWeight > 0) {
           // Offsets of nearby points should agree: a finite-difference estimate of |J_o|^2 on a
           // quarter of the batch (the full Jacobian would need three extra backward passes).
@@ -104,28 +130,49 @@ class StageRunner {
           torch::Tensor diff = (o2 - out.offset.slice(0, 0, m)).pow(2).sum(1).mean() /
                                (cfg_.smoothnessStep * cfg_.smoothnessStep);
           loss = loss + cfg_.smoothnessWeight * diff;
+          terms.emplace_back("smoothness", diff);
         }
+      }
+      // Read before the optimiser step: a non-finite loss stops the run with the weights of the
+      // last finite step.
+      double l = loss.item<double>(), s = sdfLoss.item<double>();
+      if (!std::isfinite(l)) {
+        std::vector<std::pair<std::string, double>> values{{"sdf", s}};
+        for (const auto& [name, t] : terms) values.emplace_back(name, t.item<double>());
+        values.emplace_back("total", l);
+        const bool haveCheckpoint = !options_.checkpointDir.empty() && std::filesystem::exists(ck.state());
+        checkLossFinite("stage " + std::to_string(stage) + " step " + std::to_string(step) + " of " + std::to_string(steps),
+                        values,
+                        divergenceHint(baseLr.front() * lrFactor(step - 1, steps), haveCheckpoint ? ck.dir.string() : ""));
       }
       loss.backward();
       optimizer->step();
-      double l = loss.item<double>(), s = sdfLoss.item<double>();
-      windowLoss += l;
-      windowSdf += s;
-      ++windowCount;
+      window_.loss += l;
+      window_.sdf += s;
+      ++window_.count;
       double seconds = previous + std::chrono::duration<double>(Clock::now() - start).count();
       report_.stageSeconds[stage - 1] = seconds;
       report_.pointsPerSecond[stage - 1] = pointsPerStep * (step - startStep) /
                                            std::max(1e-9, seconds - previous);
       if (step % std::max(1, cfg_.logEvery) == 0 || step == steps) {
-        report_.log.push_back({stage, step, seconds, windowLoss / windowCount, windowSdf / windowCount});
-        windowLoss = windowSdf = 0;
-        windowCount = 0;
+        report_.log.push_back({stage, step, seconds, window_.loss / window_.count, window_.sdf / window_.count});
+        window_ = LossWindow{};
       }
       if (options_.onStep) options_.onStep({stage, step, steps, l, report_.pointsPerSecond[stage - 1]});
-      if (!options_.checkpointDir.empty() && cfg_.checkpointEvery > 0 && step % cfg_.checkpointEvery == 0 && step < steps)
-        writeCheckpoint(stage, step, *optimizer);
+      const bool checkpointed =
+          !options_.checkpointDir.empty() && cfg_.checkpointEvery > 0 && step % cfg_.checkpointEvery == 0 && step < steps;
+      if (checkpointed) writeCheckpoint(stage, step, *optimizer);
       if (stage == options_.stopAfterStage && step == options_.stopAfterStep) {
         stopped_ = true;
+        return;
+      }
+      // The last step of a stage goes on to the stage's end (its codes g and checkpoint); the
+      // next run() stops before stage 2's first step.
+      if (trainingInterruptRequested() && step < steps) {
+        if (!checkpointed && !options_.checkpointDir.empty()) writeCheckpoint(stage, step, *optimizer);
+        stopped_ = interrupted_ = true;
+        stoppedStage_ = stage;
+        stoppedStep_ = step;
         return;
       }
     }
@@ -174,7 +221,8 @@ class StageRunner {
                      {"stage_seconds", {report_.stageSeconds[0], report_.stageSeconds[1]}},
                      {"config", fieldConfigToJson(cfg_)},
                      {"instances", model_.names},
-                     {"log", logToJson(report_.log)}};
+                     {"log", logToJson(report_.log)},
+                     {"window", {window_.loss, window_.sdf, window_.count}}};
     // Written last: the json is what says a checkpoint exists.
     writeBytesAtomically(ck.state(), j.dump() + "\n");
   }
@@ -185,7 +233,9 @@ class StageRunner {
   const FieldBatchSampler& sampler_;
   const FieldTrainingOptions& options_;
   FieldTrainingReport& report_;
-  bool stopped_ = false;
+  LossWindow window_;
+  bool stopped_ = false, interrupted_ = false;
+  int stoppedStage_ = 0, stoppedStep_ = 0;
 };
 
 }  // namespace
@@ -215,6 +265,7 @@ FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>&
     if (shapes[i].name != model.names[i]) throw std::invalid_argument("trainField: instance order differs at " + shapes[i].name);
   FieldTrainingReport report;
   int startStage = 1, startStep = 0;
+  LossWindow window;
   Checkpoint ck{options.checkpointDir};
   model.net->to(options.device);
   if (options.resume && !ck.dir.empty() && std::filesystem::exists(ck.state())) {
@@ -227,6 +278,10 @@ FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>&
       report.stageSeconds[0] = j.at("stage_seconds")[0].get<double>();
       report.stageSeconds[1] = j.at("stage_seconds")[1].get<double>();
       report.log = logFromJson(j.at("log"));
+      if (j.contains("window")) {  // absent in checkpoints written before it was kept
+        const auto& w = j.at("window");
+        window = {w.at(0).get<double>(), w.at(1).get<double>(), w.at(2).get<int>()};
+      }
       if (j.at("instances").get<std::vector<std::string>>() != model.names)
         throw InputError(ck.state().string(), "checkpoint was trained on other instances than --data holds");
       if (!sameArchitecture(fieldConfigFromJson(j.at("config"), ck.state().string()), model.net->config))
@@ -246,12 +301,49 @@ FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>&
   }
   FieldBatchSampler sampler(shapes, options.device);
   StageRunner runner(model, sampler, options, report);
+  runner.resumeWindow(window);
   if (startStage == 1) runner.run(1, startStep);
   runner.run(2, startStage == 2 ? startStep : 0);
   report.stopped = runner.stopped();
+  report.interrupted = runner.interrupted();
+  report.stoppedStage = runner.stoppedStage();
+  report.stoppedStep = runner.stoppedStep();
   for (auto& p : model.net->parameters()) p.set_requires_grad(false);
   model.net->eval();
   return report;
+}
+
+std::vector<LossRow> readLossCsv(const std::filesystem::path& file) {
+  std::istringstream in(readWholeFile(file));
+  std::vector<LossRow> log;
+  std::string line;
+  std::getline(in, line);  // header
+  for (int lineNo = 2; std::getline(in, line); ++lineNo) {
+    if (line.empty()) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream s(line);
+    LossRow r;
+    if (!(s >> r.stage >> r.step >> r.seconds >> r.loss >> r.sdfLoss) || r.stage < 1 || r.stage > 2)
+      throw InputError(file.string() + ":" + std::to_string(lineNo), "expected stage (1 or 2),step,seconds,loss,sdf_loss");
+    log.push_back(r);
+  }
+  return log;
+}
+
+void writeFieldLossCurve(const std::filesystem::path& png, const std::vector<LossRow>& log) {
+  // Stage 2's steps follow stage 1's: its last logged step is stage1_steps (the last step is always logged).
+  int stage1Steps = 0;
+  for (const auto& r : log)
+    if (r.stage == 1) stage1Steps = std::max(stage1Steps, r.step);
+  std::vector<LossSeries> series(2);
+  series[0].name = "stage 1 (T, z)";
+  series[1].name = "stage 2 (D, v)";
+  for (const auto& r : log) {
+    auto& s = series[static_cast<size_t>(r.stage - 1)];
+    s.x.push_back(r.stage == 1 ? r.step : stage1Steps + r.step);
+    s.y.push_back(r.sdfLoss);
+  }
+  writeLossCurvePng(png, series, "field training: clamped L1 SDF loss");
 }
 
 void writeLossCsv(const std::filesystem::path& file, const std::vector<LossRow>& log) {

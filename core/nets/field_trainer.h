@@ -49,19 +49,30 @@ struct FieldTrainingReport {
   double stageSeconds[2] = {0, 0};
   double pointsPerSecond[2] = {0, 0};
   int resumedStage = 0, resumedStep = 0;  // 0 when it started fresh
-  bool stopped = false;                   // ended early at FieldTrainingOptions::stopAfterStep
+  bool stopped = false;                   // ended early (stopAfterStep, or interrupted)
+  // Ended early by SIGINT/SIGTERM (training_interrupt.h) after the checkpoint of stoppedStage's
+  // step stoppedStep was written.
+  bool interrupted = false;
+  int stoppedStage = 0, stoppedStep = 0;
   nlohmann::json toJson() const;  // timings and throughput (for the model manifest)
 };
 
 // model's instances must be `shapes` in the same order (names checked). Throws InputError for a
-// mismatch or a bad checkpoint.
+// mismatch or a bad checkpoint, TrainingDiverged (training_divergence.h) when a loss turns NaN.
+// Stops after the step in progress when trainingInterruptRequested() (training_interrupt.h).
 FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>& shapes,
                                const FieldTrainingOptions& options);
 
 // A model with one instance per shape, in order.
 FieldModel makeFieldModel(const FieldConfig& config, const std::vector<FieldShape>& shapes);
 
-// Writes the log as CSV: stage,step,seconds,loss,sdf_loss.
+// Writes the log as CSV: stage,step,seconds,loss,sdf_loss; and reads it back (InputError naming the
+// file and line when a line is not five numbers).
 void writeLossCsv(const std::filesystem::path& file, const std::vector<LossRow>& log);
+std::vector<LossRow> readLossCsv(const std::filesystem::path& file);
+
+// The loss curve PNG of the log: the clamped L1 SDF loss of each stage against the step counted
+// across stages.
+void writeFieldLossCurve(const std::filesystem::path& png, const std::vector<LossRow>& log);
 
 }  // namespace dtf::nets

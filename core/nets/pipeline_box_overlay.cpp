@@ -19,12 +19,8 @@ void drawBox(cv::Mat& img, const CameraIntrinsics& camera, const ObjectPose& pos
       px[i] = cv::Point2d(p.x(), p.y());
     }
   }
-  // Corners differ in one sign bit per edge (box_corners.h order): join every pair at Hamming distance 1.
-  for (int i = 0; i < 8; ++i)
-    for (int b = 0; b < 3; ++b) {
-      const int j = i ^ (1 << b);
-      if (j > i && ok[i] && ok[j]) cv::line(img, px[i], px[j], color, width, cv::LINE_AA);
-    }
+  for (const auto& [i, j] : boxCornerEdges())
+    if (ok[i] && ok[j]) cv::line(img, px[i], px[j], color, width, cv::LINE_AA);
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/nets/config_fields.h"
+#include "core/nets/training_learning_rate.h"
 
 namespace dtf::nets {
 
@@ -90,6 +91,8 @@ PointClassifierConfig pointClassifierConfigFromJson(const json& j, const std::st
     readField(t, "seed", c.training.seed, w);
     if (c.training.batch < 1 || c.training.steps < 0 || c.training.logEvery < 1 || c.training.checkpointEvery < 1)
       throw InputError(w, "batch, log_every and checkpoint_every must be >= 1 and steps >= 0");
+    checkLearningRate(c.training.learningRate, "lr", w);
+    checkLearningRate(c.training.learningRateFinal, "lr_final", w, true);
   }
   if (c.points < 16) throw InputError(where, "points must be at least 16");
   if (!(c.scaleM > 0)) throw InputError(where, "scale_m must be > 0");

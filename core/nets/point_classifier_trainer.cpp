@@ -1,17 +1,22 @@
 #include "core/nets/point_classifier_trainer.h"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/category.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 #include "core/nets/point_classifier_augmentation.h"
 #include "core/nets/point_classifier_io.h"
 #include "core/nets/pose_batch.h"
 #include "core/nets/training_checkpoint.h"
+#include "core/nets/training_divergence.h"
+#include "core/nets/training_interrupt.h"
 #include "core/nets/training_loss_plot.h"
 #include "core/nets/training_progress_bar.h"
 
@@ -48,6 +53,17 @@ void writeLog(const std::filesystem::path& file, const std::vector<LogRow>& rows
   writeBytesAtomically(file, s.str());
 }
 
+void writeCurve(const std::filesystem::path& file, const std::vector<LogRow>& rows) {
+  std::vector<LossSeries> series(2);
+  series[0].name = "cross-entropy";
+  series[1].name = "batch error (1 - accuracy)";
+  for (const LogRow& r : rows) {
+    series[0].x.push_back(static_cast<double>(r.step)), series[0].y.push_back(r.loss);
+    series[1].x.push_back(static_cast<double>(r.step)), series[1].y.push_back(1 - r.accuracy);
+  }
+  writeLossCurvePng(file, series, "point classifier training");
+}
+
 // One spoiled cloud of `s`, with a random other sample as the neighbour that bleeds in.
 std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vector<PoseTrainingSample>& all,
                                      const PointClassifierAugmentation& aug, std::mt19937& rng) {
@@ -55,6 +71,11 @@ std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vec
   return spoilLikeADetectorMask(s.points, all[pick(rng)].points, aug, rng);
 }
 }  // namespace
+
+void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png) {
+  requireRegularFile(logCsv, "training log");
+  writeCurve(png, readLog(logCsv, std::numeric_limits<int64_t>::max()));
+}
 
 const std::string& pointClassName(int i) {
   return categoryName(i == static_cast<int>(kDistractorClass) ? Category::Distractor : kCategories[static_cast<size_t>(i)]);
@@ -113,7 +134,8 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
                                                    const std::vector<PoseTrainingSample>& train,
                                                    const std::vector<PoseTrainingSample>& validation,
                                                    const std::filesystem::path& outDir, torch::Device device,
-                                                   bool resume, std::ostream& progress, const nlohmann::json& provenance) {
+                                                   bool resume, std::ostream& progress, const nlohmann::json& provenance,
+                                                   const std::function<void(int64_t)>& onStep) {
   const PointClassifierTraining& opt = config.training;
   const int classes = config.classes();
   std::array<std::vector<size_t>, 7> byClass;
@@ -134,11 +156,18 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
   int64_t start = 0;
   double secondsBefore = 0;
   std::vector<LogRow> rows;
+  // Sums over the log window in progress.
+  double windowLoss = 0, windowRight = 0, windowSeen = 0;
+  int windowSteps = 0;
   if (resume) {
     if (auto state = loadTrainingCheckpoint(*net, optimizer, ckpt, device)) {
       start = state->step;
       secondsBefore = state->seconds;
       rows = readLog(outDir / "log.csv", start);
+      if (state->window.size() == 4) {
+        windowLoss = state->window[0], windowRight = state->window[1], windowSeen = state->window[2];
+        windowSteps = static_cast<int>(state->window[3]);
+      }
       progress << "resuming classifier training at step " << start << " of " << opt.steps << "\n";
     }
   }
@@ -146,8 +175,20 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
   TrainingProgressBar bar("classifier", static_cast<int>(opt.steps), progress);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return secondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  double windowLoss = 0, windowRight = 0, windowSeen = 0;
-  int windowSteps = 0;
+  auto checkpoint = [&](int64_t stepsDone) {
+    saveTrainingCheckpoint(*net, optimizer, ckpt,
+                           {stepsDone, elapsed(), {windowLoss, windowRight, windowSeen, static_cast<double>(windowSteps)}});
+  };
+  auto stopEarly = [&](int64_t stepsDone, bool interrupted) {
+    checkpoint(stepsDone);
+    PointClassifierTrainingResult stopped;
+    stopped.steps = stepsDone;
+    stopped.seconds = elapsed();
+    stopped.stopped = true;
+    stopped.interrupted = interrupted;
+    if (!rows.empty()) stopped.firstLoss = rows.front().loss, stopped.lastLoss = rows.back().loss;
+    return stopped;
+  };
   net->train();
   for (int64_t step = start; step < opt.steps; ++step) {
     // Every draw of a step comes from generators seeded by its number, so a resumed run
@@ -170,11 +211,17 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
     torch::Tensor target = torch::tensor(labels, torch::kLong).to(device);
     torch::Tensor logits = net->forward(torch::cat(clouds).to(device));
     torch::Tensor loss = torch::nn::functional::cross_entropy(logits, target);
+    // Read before the optimiser step: a non-finite loss stops the run with the weights of the last
+    // finite step.
+    const double lossValue = loss.item<double>();
+    checkLossFinite("step " + std::to_string(step + 1) + " of " + std::to_string(opt.steps),
+                    {{"cross-entropy", lossValue}},
+                    divergenceHint(lr, std::filesystem::exists(ckpt / "state.json") ? ckpt.string() : ""));
     optimizer.zero_grad();
     loss.backward();
     optimizer.step();
 
-    windowLoss += loss.item<double>();
+    windowLoss += lossValue;
     windowRight += logits.argmax(1).eq(target).sum().item<double>();
     windowSeen += static_cast<double>(opt.batch);
     ++windowSteps;
@@ -190,16 +237,10 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
       suffix << "loss " << r.loss << " accuracy " << r.accuracy;
       bar.update(static_cast<int>(step + 1), suffix.str());
     }
-    if ((step + 1) % opt.checkpointEvery == 0 && !last) saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
-    if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) {
-      saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
-      progress << "\nstopped after step " << step + 1 << " of " << opt.steps << " (resume with --resume)\n";
-      PointClassifierTrainingResult stopped;
-      stopped.steps = step + 1;
-      stopped.seconds = elapsed();
-      if (!rows.empty()) stopped.firstLoss = rows.front().loss, stopped.lastLoss = rows.back().loss;
-      return stopped;
-    }
+    if ((step + 1) % opt.checkpointEvery == 0 && !last) checkpoint(step + 1);
+    if (onStep) onStep(step + 1);
+    if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) return stopEarly(step + 1, false);
+    if (trainingInterruptRequested() && !last) return stopEarly(step + 1, true);
   }
   bar.finish();
   net->eval();
@@ -215,17 +256,8 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
   training["threads"] = torch::get_num_threads();
   if (!validation.empty()) training["validation"] = result.validation.toJson();
   savePointClassifier(net, outDir, training);
-  saveTrainingCheckpoint(*net, optimizer, ckpt, {opt.steps, result.seconds});
-  if (!rows.empty()) {
-    std::vector<LossSeries> series(2);
-    series[0].name = "cross-entropy";
-    series[1].name = "batch error (1 - accuracy)";
-    for (const LogRow& r : rows) {
-      series[0].x.push_back(static_cast<double>(r.step)), series[0].y.push_back(r.loss);
-      series[1].x.push_back(static_cast<double>(r.step)), series[1].y.push_back(1 - r.accuracy);
-    }
-    writeLossCurvePng(outDir / "loss_curve.png", series, "point classifier training");
-  }
+  saveTrainingCheckpoint(*net, optimizer, ckpt, {opt.steps, result.seconds, {}});
+  if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);
   return result;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -32,6 +33,9 @@ struct PointClassifierTrainingResult {
   double seconds = 0;  // summed over resumed runs
   double firstLoss = 0, lastLoss = 0;
   ClassifierScore validation;  // on the validation samples (empty when none)
+  // Ended early with a checkpoint at step `steps` and no model: at the config's stopAfterStep, or
+  // (interrupted) on SIGINT/SIGTERM (training_interrupt.h).
+  bool stopped = false, interrupted = false;
 };
 
 // The name of class index i: a category's, or "distractor" for kDistractorClass.
@@ -40,11 +44,18 @@ const std::string& pointClassName(int i);
 // provenance goes into the manifest's "training" entry (data, command). Throws InputError when
 // a class has no training sample (a balanced batch needs all six, or seven). Samples of
 // Category::Distractor train the distractor class when the config has it and are skipped otherwise.
+// The loss curve PNG of a point-classifier training's log.csv (InputError naming the file when
+// unreadable).
+void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png);
+
+// onStep(stepsDone) after every step. Throws TrainingDiverged (training_divergence.h) when the
+// loss turns NaN.
 PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
                                                    const std::vector<PoseTrainingSample>& train,
                                                    const std::vector<PoseTrainingSample>& validation,
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress,
-                                                   const nlohmann::json& provenance = nullptr);
+                                                   const nlohmann::json& provenance = nullptr,
+                                                   const std::function<void(int64_t)>& onStep = nullptr);
 
 }  // namespace dtf::nets

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/nets/config_fields.h"
+#include "core/nets/training_learning_rate.h"
 
 namespace dtf::nets {
 
@@ -117,6 +118,8 @@ PoseConfig poseConfigFromJson(const json& j, const std::string& where) {
     readField(s, "log_every", c.training.logEvery, w);
     readField(s, "checkpoint_every", c.training.checkpointEvery, w);
     readField(s, "seed", c.training.seed, w);
+    checkLearningRate(c.training.learningRate, "lr", w);
+    checkLearningRate(c.training.learningRateFinal, "lr_final", w, true);
   }
   if (c.points < 16) throw InputError(where, "points must be at least 16");
   if (c.encoder.sa1Centroids > c.points || c.encoder.sa2Centroids > c.encoder.sa1Centroids || c.encoder.sa2Centroids < 1)

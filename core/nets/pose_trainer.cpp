@@ -3,13 +3,17 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text_file.h"
 #include "core/nets/field_model_io.h"
 #include "core/nets/pose_model_io.h"
 #include "core/nets/training_checkpoint.h"
+#include "core/nets/training_divergence.h"
+#include "core/nets/training_interrupt.h"
 #include "core/nets/training_loss_plot.h"
 #include "core/nets/training_progress_bar.h"
 
@@ -71,6 +75,11 @@ void writeCurve(const std::filesystem::path& file, const std::vector<LogRow>& ro
 
 }  // namespace
 
+void writePoseLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png) {
+  requireRegularFile(logCsv, "training log");
+  writeCurve(png, readLog(logCsv, std::numeric_limits<int64_t>::max()));
+}
+
 PoseLossTerms computePoseLosses(PoseNetwork& net, const PoseBatch& b, const PoseConfig& config,
                                 const PoseFieldLink* field) {
   const PoseStrategies& s = config.strategies;
@@ -97,7 +106,8 @@ PoseLossTerms computePoseLosses(PoseNetwork& net, const PoseBatch& b, const Pose
 }
 
 PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::filesystem::path& outDir,
-                                    torch::Device device, bool resume, std::ostream& progress) {
+                                    torch::Device device, bool resume, std::ostream& progress,
+                                    const std::function<void(int64_t)>& onStep) {
   const PoseConfig& config = in.config;
   const PoseTrainingOptions& opt = config.training;
   if (in.sceneSamples.empty() && in.viewSamples.empty()) throw InputError(outDir.string(), "no training samples");
@@ -115,11 +125,18 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   int64_t start = 0;
   double secondsBefore = 0;
   std::vector<LogRow> rows;
+  LogRow window{};  // sums over the log window in progress
+  int windowCount = 0;
   if (resume) {
     if (auto state = loadTrainingCheckpoint(*net, optimizer, ckpt, device)) {
       start = state->step;
       secondsBefore = state->seconds;
       rows = readLog(outDir / "log.csv", start);
+      if (state->window.size() == 7) {
+        const auto& w = state->window;
+        window = LogRow{0, w[0], w[1], w[2], w[3], w[4], w[5], 0, 0};
+        windowCount = static_cast<int>(w[6]);
+      }
       progress << "resuming pose training at step " << start << " of " << opt.steps << "\n";
     }
   }
@@ -134,8 +151,22 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   TrainingProgressBar bar("pose", static_cast<int>(opt.steps), progress);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return secondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  LogRow window{};
-  int windowCount = 0;
+  auto checkpoint = [&](int64_t stepsDone) {
+    saveTrainingCheckpoint(*net, optimizer, ckpt,
+                           {stepsDone, elapsed(),
+                            {window.total, window.pose, window.tr, window.rotation, window.translation, window.size,
+                             static_cast<double>(windowCount)}});
+  };
+  auto stopEarly = [&](int64_t stepsDone, bool interrupted) {
+    checkpoint(stepsDone);
+    PoseTrainingResult stopped;
+    stopped.steps = stepsDone;
+    stopped.seconds = elapsed();
+    stopped.stopped = true;
+    stopped.interrupted = interrupted;
+    if (!rows.empty()) stopped.firstLoss = rows.front().total, stopped.lastLoss = rows.back().total;
+    return stopped;
+  };
   net->train();
   for (int64_t step = start; step < opt.steps; ++step) {
     // Every random draw of a step comes from generators seeded by the step number, so a run
@@ -148,18 +179,38 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
     for (int64_t i = 0; i < opt.batch; ++i)
       batch.push_back(i < viewPerBatch ? &in.viewSamples[pickView(rng)] : &in.sceneSamples[pickScene(rng)]);
     PoseBatch b = makePoseBatch(batch, config.points, in.modelPoints, opt.modelPoints, in.field, rng, device);
-    PoseLossTerms L = computePoseLosses(net, b, config, in.field);
+    const std::string when = "step " + std::to_string(step + 1) + " of " + std::to_string(opt.steps);
+    auto hint = [&] { return divergenceHint(lr, std::filesystem::exists(ckpt / "state.json") ? ckpt.string() : ""); };
+    PoseLossTerms L;
+    try {
+      L = computePoseLosses(net, b, config, in.field);
+    } catch (const c10::Error& e) {
+      // Diverged weights make the rotation head's SVD fail on non-finite values before any loss
+      // exists to be checked.
+      if (std::string(e.what_without_backtrace()).find("non-finite") == std::string::npos) throw;
+      throw TrainingDiverged(when + ": the rotation's SVD got non-finite values; " + hint());
+    }
+    // Read before the optimiser step: a non-finite loss stops the run with the weights of the last
+    // finite step.
+    const double total = L.total.item<double>(), pose = L.pose.item<double>(), tr = L.tr.item<double>(),
+                 rotation = L.rotation.item<double>(), translation = L.translation.item<double>(),
+                 size = L.size.item<double>();
+    if (!std::isfinite(total))
+      checkLossFinite(when,
+                      {{"pose (Chamfer)", pose}, {"t-r", tr}, {"rotation", rotation}, {"translation", translation},
+                       {"size", size}, {"total", total}},
+                      hint());
     optimizer.zero_grad();
     L.total.backward();
     torch::nn::utils::clip_grad_norm_(net->parameters(), 5.0);
     optimizer.step();
 
-    window.total += L.total.item<double>();
-    window.pose += L.pose.item<double>();
-    window.tr += L.tr.item<double>();
-    window.rotation += L.rotation.item<double>();
-    window.translation += L.translation.item<double>();
-    window.size += L.size.item<double>();
+    window.total += total;
+    window.pose += pose;
+    window.tr += tr;
+    window.rotation += rotation;
+    window.translation += translation;
+    window.size += size;
     ++windowCount;
     const bool last = step + 1 == opt.steps;
     if ((step + 1) % opt.logEvery == 0 || last) {
@@ -175,16 +226,10 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
       suffix << "loss " << r.total << " pose " << r.pose << " rot " << r.rotation;
       bar.update(static_cast<int>(step + 1), suffix.str());
     }
-    if ((step + 1) % opt.checkpointEvery == 0 && !last) saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
-    if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) {
-      saveTrainingCheckpoint(*net, optimizer, ckpt, {step + 1, elapsed()});
-      progress << "\nstopped after step " << step + 1 << " of " << opt.steps << " (resume with --resume)\n";
-      PoseTrainingResult stopped;
-      stopped.steps = step + 1;
-      stopped.seconds = elapsed();
-      if (!rows.empty()) stopped.firstLoss = rows.front().total, stopped.lastLoss = rows.back().total;
-      return stopped;
-    }
+    if ((step + 1) % opt.checkpointEvery == 0 && !last) checkpoint(step + 1);
+    if (onStep) onStep(step + 1);
+    if (opt.stopAfterStep > 0 && step + 1 == opt.stopAfterStep && !last) return stopEarly(step + 1, false);
+    if (trainingInterruptRequested() && !last) return stopEarly(step + 1, true);
   }
   bar.finish();
   PoseTrainingResult result;
@@ -202,7 +247,7 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   training["threads"] = torch::get_num_threads();
   net->eval();
   savePoseModel(net, outDir, training);
-  saveTrainingCheckpoint(*net, optimizer, ckpt, {opt.steps, result.seconds});
+  saveTrainingCheckpoint(*net, optimizer, ckpt, {opt.steps, result.seconds, {}});
   if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);
   return result;
 }

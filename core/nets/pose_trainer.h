@@ -6,6 +6,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <string>
@@ -39,9 +40,18 @@ struct PoseTrainingResult {
   int64_t steps = 0;
   double seconds = 0;            // training time, summed over resumed runs
   double firstLoss = 0, lastLoss = 0;  // mean total loss of the first and last logged windows
+  // Ended early with a checkpoint at step `steps` and no model: at the config's stopAfterStep, or
+  // (interrupted) on SIGINT/SIGTERM (training_interrupt.h).
+  bool stopped = false, interrupted = false;
 };
 
+// The loss curve PNG of a pose training's log.csv (InputError naming the file when unreadable).
+void writePoseLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png);
+
+// onStep(stepsDone) after every step. Throws TrainingDiverged (training_divergence.h) when a loss
+// turns NaN.
 PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& inputs, const std::filesystem::path& outDir,
-                                    torch::Device device, bool resume, std::ostream& progress);
+                                    torch::Device device, bool resume, std::ostream& progress,
+                                    const std::function<void(int64_t)>& onStep = nullptr);
 
 }  // namespace dtf::nets

@@ -1,9 +1,12 @@
 #include "core/nets/torch_runtime.h"
 
+#include <dlfcn.h>
 #include <malloc.h>
 #include <torch/torch.h>
 
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace dtf::nets {
@@ -30,11 +33,43 @@ void keepTensorMemoryOnTheHeap() {
 #endif
 }
 
+namespace {
+
+// A positive integer environment variable, or 0 when it is unset or not one.
+int positiveEnvironmentCount(const char* name) {
+  const char* value = std::getenv(name);
+  if (!value || !*value) return 0;
+  char* end = nullptr;
+  const long n = std::strtol(value, &end, 10);
+  return *end == '\0' && n > 0 && n <= 512 ? static_cast<int>(n) : 0;
+}
+
+}  // namespace
+
+bool limitBlasThreads() {
+  // OpenBLAS reads its environment once, when the library loads, and then keeps one thread per
+  // core. Its matrix products here run inside torch's own intra-op threads, so each of them
+  // starting OpenBLAS's threads oversubscribes the cores: `dtf bench --end-to-end-only` on 2 cores
+  // ran at 8-10 FPS by default against 15-16 FPS with OPENBLAS_NUM_THREADS=1. The setter is looked
+  // up at run time so that a build against another BLAS (or none) still links.
+  if (std::getenv("OPENBLAS_NUM_THREADS") || std::getenv("GOTO_NUM_THREADS")) return false;  // the user's choice
+  using SetThreads = void (*)(int);
+  auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (!set) return false;
+  set(1);
+  return true;
+}
+
 void configureTorchThreads(int threads) {
   keepTensorMemoryOnTheHeap();
+  limitBlasThreads();
   if (threads < 0 || threads > 512)
     throw std::invalid_argument("--threads must be 0 (all cores) or 1..512, got " + std::to_string(threads));
-  int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // 0: OMP_NUM_THREADS when the user set it, else every core.
+  const int fromEnvironment = positiveEnvironmentCount("OMP_NUM_THREADS");
+  int n = threads > 0          ? threads
+          : fromEnvironment > 0 ? fromEnvironment
+                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   torch::set_num_threads(n);
   static bool interopSet = false;  // libtorch allows setting inter-op threads only once per process
   if (!interopSet) {

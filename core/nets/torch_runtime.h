@@ -12,9 +12,14 @@ namespace dtf::nets {
 // InputError-style message when CUDA is asked for but this libtorch build has none.
 torch::Device parseDevice(const std::string& name);
 
-// Sets torch's intra-op thread count (0 = all cores) and keeps inter-op at 1; also calls
-// keepTensorMemoryOnTheHeap.
+// Sets torch's intra-op thread count (0: OMP_NUM_THREADS when set, else all cores) and keeps
+// inter-op at 1; also calls keepTensorMemoryOnTheHeap and limitBlasThreads.
 void configureTorchThreads(int threads);
+
+// Sets OpenBLAS to one thread unless OPENBLAS_NUM_THREADS (or GOTO_NUM_THREADS) is set, in which
+// case the user's count stays (why: see the definition). True when it changed the count; false
+// with the variable set or without OpenBLAS in the process. Process-wide, idempotent.
+bool limitBlasThreads();
 
 // Makes glibc keep tensor-sized blocks (up to 128 MiB) on the heap for reuse instead of mapping
 // and unmapping them on every allocation (why: see the definition). Process-wide, idempotent.

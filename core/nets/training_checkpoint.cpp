@@ -15,7 +15,8 @@ void saveTrainingCheckpoint(torch::nn::Module& net, torch::optim::Adam& optimize
   saveModuleState(net, dir / "model.pt");
   writeFileAtomically(dir / "optimizer.pt", [&](const std::filesystem::path& tmp) { torch::save(optimizer, tmp.string()); });
   writeBytesAtomically(dir / "state.json",
-                       nlohmann::json{{"step", state.step}, {"seconds", state.seconds}}.dump() + "\n");
+                       nlohmann::json{{"step", state.step}, {"seconds", state.seconds}, {"window", state.window}}.dump() +
+                           "\n");
 }
 
 std::optional<CheckpointState> loadTrainingCheckpoint(torch::nn::Module& net, torch::optim::Adam& optimizer,
@@ -27,8 +28,9 @@ std::optional<CheckpointState> loadTrainingCheckpoint(torch::nn::Module& net, to
   try {
     state.step = j.at("step").get<int64_t>();
     state.seconds = j.value("seconds", 0.0);
+    state.window = j.value("window", std::vector<double>{});
   } catch (const nlohmann::json::exception&) {
-    throw InputError(stateFile.string(), "needs a whole-number \"step\"");
+    throw InputError(stateFile.string(), "needs a whole-number \"step\" (and \"window\", when there, a list of numbers)");
   }
   loadModuleState(net, dir / "model.pt", device);
   try {

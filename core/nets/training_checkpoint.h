@@ -6,12 +6,16 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 namespace dtf::nets {
 
 struct CheckpointState {
   int64_t step = 0;
   double seconds = 0;  // training time up to that step, summed over resumed runs
+  // The trainer's loss-log window in progress (its sums and step count, in the trainer's order),
+  // so that a run stopped between two log rows logs the next row as the uninterrupted run would.
+  std::vector<double> window;
 };
 
 void saveTrainingCheckpoint(torch::nn::Module& net, torch::optim::Adam& optimizer, const std::filesystem::path& dir,

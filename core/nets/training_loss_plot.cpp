@@ -13,7 +13,23 @@ namespace dtf::nets {
 void writeLossCurvePng(const std::filesystem::path& file, const std::vector<LossSeries>& series,
                        const std::string& title, int width, int height) {
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const int left = 80, right = 20, top = 40, bottom = 50;
+  const int left = 80, right = 20, bottom = 50;
+  // The legend sits in rows between the title and the plot, outside the plotted area, so that it
+  // covers no line whatever the curves do (inside the plot's top right corner it hid the start of
+  // curves that begin high and stay flat).
+  const int swatch = 30, swatchGap = 8, entryGap = 24, rowHeight = 20;
+  std::vector<cv::Point> legendAt;  // of each entry's swatch, the row's baseline
+  {
+    int x = left, row = 0;
+    for (const auto& s : series) {
+      const int w = swatch + swatchGap + cv::getTextSize(s.name, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, nullptr).width;
+      if (x > left && x + w > width - right) x = left, ++row;
+      legendAt.emplace_back(x, 48 + rowHeight * row);
+      x += w + entryGap;
+    }
+  }
+  const int legendRows = legendAt.empty() ? 0 : (legendAt.back().y - 48) / rowHeight + 1;
+  const int top = 40 + rowHeight * legendRows;
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (const auto& s : series)
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -40,11 +56,6 @@ void writeLossCurvePng(const std::filesystem::path& file, const std::vector<Loss
   std::string xm = std::to_string(static_cast<long>(xmax));
   cv::putText(img, xm, {width - right - 10 * static_cast<int>(xm.size()), height - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
   const cv::Scalar colors[] = {{200, 80, 20}, {30, 30, 200}, {40, 160, 40}, {150, 40, 150}};
-  // The legend's right edge sits 10 px inside the plot, however long its longest name is.
-  int widest = 0;
-  for (const auto& s : series)
-    widest = std::max(widest, cv::getTextSize(s.name, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, nullptr).width);
-  const int legendText = width - right - 10 - widest, legendLine = legendText - 38;
   for (size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     cv::Scalar c = colors[k % 4];
@@ -52,9 +63,9 @@ void writeLossCurvePng(const std::filesystem::path& file, const std::vector<Loss
     for (size_t i = 0; i < s.x.size(); ++i)
       if (s.y[i] > 0) pts.emplace_back(px(s.x[i]), py(std::log10(s.y[i])));
     if (pts.size() > 1) cv::polylines(img, pts, false, c, 2, cv::LINE_AA);
-    const int y = top + 20 + 20 * static_cast<int>(k);
-    cv::line(img, {legendLine, y}, {legendLine + 30, y}, c, 2);
-    cv::putText(img, s.name, {legendText, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
+    const cv::Point at = legendAt[k];
+    cv::line(img, {at.x, at.y - 4}, {at.x + swatch, at.y - 4}, c, 2);
+    cv::putText(img, s.name, {at.x + swatch + swatchGap, at.y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis);
   }
   std::vector<uchar> png;
   if (!cv::imencode(".png", img, png)) throw InputError(file.string(), "cannot encode the loss curve PNG");

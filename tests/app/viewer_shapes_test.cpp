@@ -63,7 +63,8 @@ TEST(CodeEditor, SlidersMoveTheCodeResetRestoresItAndTheMeshFollows) {
   ASSERT_TRUE(e.shape.update(w, false));
   EXPECT_EQ(e.shape.mesh().triangles, before.triangles);
   // The same shape as meshing g + v directly.
-  const TriangleMesh direct = field::extractShapeMesh(field::FieldEvaluator(w, field::instanceShape(w, mug)), {64, true, 1.5f, 1, true});
+  const TriangleMesh direct = field::extractShapeMesh(field::FieldEvaluator(w, field::instanceShape(w, mug)),
+                                                     {e.shape.options.fineResolution, true, 1.5f, 1, true});
   EXPECT_EQ(e.shape.mesh().triangles, direct.triangles);
   EXPECT_FALSE(e.shape.usedTemplateGrid());
   // The speed-ups: the template grid is built once the template code has stayed the same for two
@@ -75,7 +76,8 @@ TEST(CodeEditor, SlidersMoveTheCodeResetRestoresItAndTheMeshFollows) {
   EXPECT_GT(e.shape.lastGridMs(), 0);
   const field::ShapeCode g = field::instanceShape(w, mug);
   const TriangleMesh fast = field::extractShapeMesh(
-      field::FieldEvaluator(w, g, field::FieldEvaluator::buildTemplateGrid(w, g.templateCode)), {64, true, 1.5f, 1, true, 1});
+      field::FieldEvaluator(w, g, field::FieldEvaluator::buildTemplateGrid(w, g.templateCode)),
+      {e.shape.options.fineResolution, true, 1.5f, 1, true, 1});
   EXPECT_EQ(e.shape.mesh().triangles, fast.triangles);
 }
 
@@ -103,7 +105,8 @@ TEST(Interpolation, EndpointsEqualTheTwoCodesMeshesAndBadNamesAreErrors) {
   state.interpolation.shape.options.templateGrid = false;  // the exact field, to compare with meshOf
   state.interpolation.shape.options.walkSurface = false;
   auto meshOf = [&](const std::string& name) {
-    return field::extractShapeMesh(field::FieldEvaluator(w, field::instanceShape(w, w.instanceIndex(name))), {64, true, 1.5f, 1, true});
+    return field::extractShapeMesh(field::FieldEvaluator(w, field::instanceShape(w, w.instanceIndex(name))),
+                                   {state.interpolation.shape.options.fineResolution, true, 1.5f, 1, true});
   };
   updateShapes(state, 0.f);
   EXPECT_EQ(state.interpolation.shape.mesh().triangles, meshOf(a).triangles);

@@ -30,8 +30,9 @@ RgbdFrame syntheticFrame(int width = 640, int height = 480) {
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u) {
       f.colorBgr.at<cv::Vec3b>(v, u) = cv::Vec3b(u % 256, v % 256, (u + v) % 256);
-      // Spans both bytes; 65535 itself is read as a hole (the saturation test below).
-      f.depthMm.at<uint16_t>(v, u) = static_cast<uint16_t>((u * 97 + v * 131) % 65535);
+      // Spans both bytes within the plausible range of CAMERA depth (kMaxPlausibleDepthMm); 65535
+      // itself is read as a hole (the saturation test below).
+      f.depthMm.at<uint16_t>(v, u) = static_cast<uint16_t>((u * 97 + v * 131) % (kMaxPlausibleDepthMm + 1));
       int id = (u < width / 4) ? 1 : (v > height / 2 ? 2 : 255);
       f.mask.at<uint8_t>(v, u) = static_cast<uint8_t>(id);
       if (id != 255) f.coord.at<cv::Vec3f>(v, u) = cv::Vec3f((u % 256) / 255.f - 0.5f, (v % 256) / 255.f - 0.5f, 0.5f - (id * 40) / 255.f);
