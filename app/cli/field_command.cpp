@@ -150,7 +150,7 @@ void runFit(const FieldArgs& a) {
   }
   nets::CodeFitData data = nets::fitDataFromObservedPoints(cloud.vertices, dir);
   const int steps = model.net->config.inferenceSteps * (a.category.empty() ? static_cast<int>(kCategories.size()) : 1);
-  nets::TrainingProgressBar bar(a.category.empty() ? "fit (all six categories)" : "fit", steps, std::cout);
+  nets::TrainingProgressBar bar(a.category.empty() ? "fit (all six categories)" : "fit", steps, std::cerr);
   bar.update(0);
   const nets::CodeFitProgress progress = [&](int done, int) { bar.update(done); };
   nets::CodeFitResult r =
@@ -178,7 +178,7 @@ void runEval(const FieldArgs& a) {
   o.from = a.from;
   o.resolution = a.resolution;
   o.device = device;
-  nets::TrainingProgressBar bar("eval " + a.from, static_cast<int>(instances.size()), std::cout);
+  nets::TrainingProgressBar bar("eval " + a.from, static_cast<int>(instances.size()), std::cerr);
   o.progress = [&](int done, int) { bar.update(done); };
   nlohmann::json result = nets::runShapeBenchmark(model, instances, o);
   bar.finish();
@@ -295,7 +295,7 @@ void runPictures(const FieldArgs& a) {
   std::filesystem::create_directories(a.outDir);
   nets::FieldMeshOptions mo{a.viewResolution, true};
   std::vector<cv::Mat> row;
-  nets::TrainingProgressBar templateBar("templates", static_cast<int>(kCategories.size()), std::cout);
+  nets::TrainingProgressBar templateBar("templates", static_cast<int>(kCategories.size()), std::cerr);
   templateBar.update(0);
   for (Category c : kCategories) {
     row.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, nets::categoryTemplateCode(model, c), mo, device), size, templColor),
@@ -318,7 +318,7 @@ void runPictures(const FieldArgs& a) {
     toFit += static_cast<int>(sets.back().second.size());
     columns = std::max(columns, sets.back().second.size());
   }
-  nets::TrainingProgressBar fitBar("reconstructions (fit + mesh)", toFit, std::cout);
+  nets::TrainingProgressBar fitBar("reconstructions (fit + mesh)", toFit, std::cerr);
   fitBar.update(0);
   int fitted = 0;
   std::vector<cv::Mat> rows;
@@ -363,7 +363,7 @@ void runPictures(const FieldArgs& a) {
   }
   if (ends.size() < 2) throw InputError(a.model, "need two instances to interpolate (--pair A,B)");
   std::vector<cv::Mat> steps;
-  nets::TrainingProgressBar blendBar("interpolation", 6, std::cout);
+  nets::TrainingProgressBar blendBar("interpolation", 6, std::cerr);
   blendBar.update(0);
   for (int k = 0; k <= 5; ++k) {
     float tk = k / 5.f;
@@ -401,7 +401,7 @@ void runThinParts(const FieldArgs& a, ThinPartsArgs& t) {
   std::vector<nets::ThinPartsInstance> instances;
   for (const std::string& dir : a.dataDirs)
     for (auto& i : nets::loadThinPartsInstances(dir, a.split, a.maxPerCategory)) instances.push_back(std::move(i));
-  nets::TrainingProgressBar bar("thin parts (fit, mesh, measure)", static_cast<int>(instances.size()), std::cout);
+  nets::TrainingProgressBar bar("thin parts (fit, mesh, measure)", static_cast<int>(instances.size()), std::cerr);
   bar.update(0);
   o.progress = [&](int done, int) { bar.update(done); };
   const auto t0 = std::chrono::steady_clock::now();
