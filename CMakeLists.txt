@@ -1,6 +1,6 @@
 # DTF-Net: category-level 6D pose and shape with a deformable template field.
 # Targets, with one direction of dependency:
-#   dtf_core   (core/, no GL, no libtorch)   <- dtf_nets (core/nets, the only libtorch code)
+#   dtf_core   (core/, no GL, no libtorch)   <- dtf_nets (nets/, the only libtorch code)
 #   dtf_core   <- dtf_render (render/, OpenGL: EGL, OSMesa, GLFW)
 #   dtf (command line) and dtf-viewer (GUI) in app/ use all three.
 cmake_minimum_required(VERSION 3.25)
@@ -30,7 +30,7 @@ include(Dependencies)
 include(EmbedShaders)
 
 add_subdirectory(core)
-add_subdirectory(core/nets)
+add_subdirectory(nets)
 add_subdirectory(render)
 add_subdirectory(app)
 

@@ -119,4 +119,10 @@ SceneFrameImages SceneRenderer::render(const SceneView& view) {
   return out;
 }
 
+SceneFrameRendererFactory openGlSceneRenderers() {
+  return [](const SceneCatalog& catalog, const CameraIntrinsics& intrinsics) -> std::unique_ptr<SceneFrameRenderer> {
+    return std::make_unique<SceneRenderer>(catalog, intrinsics);
+  };
+}
+
 }  // namespace dtf::render

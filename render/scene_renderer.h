@@ -2,28 +2,30 @@
 // renderer: one pass fills colour (per-vertex lit colours baked by core/data/scene_shading.h),
 // camera-z depth, instance ids and the NOCS map (canonical coordinate + 0.5 as the mesh
 // attribute). GPU meshes of the catalog's models are uploaded once and reused for every frame;
-// only the per-vertex colours change between views.
+// only the per-vertex colours change between views. It is the SceneFrameRenderer that `dtf synth`
+// (core/data/scene_synthesizer.h) draws with.
 #pragma once
 #include <memory>
 #include <vector>
 
 #include "core/data/scene_camera.h"
 #include "core/data/scene_frame.h"
+#include "core/data/scene_frame_renderer.h"
 #include "core/data/scene_layout.h"
 #include "render/offscreen_renderer.h"
 
 namespace dtf::render {
 
-class SceneRenderer {
+class SceneRenderer : public SceneFrameRenderer {
  public:
   // Needs the GL context current for its whole life. The catalog must outlive the renderer.
   SceneRenderer(const SceneCatalog& catalog, const CameraIntrinsics& intrinsics);
-  ~SceneRenderer();
+  ~SceneRenderer() override;
 
   // The layout to draw next (models from the catalog): computes the view-independent albedos.
-  void setLayout(const SceneLayout& layout);
+  void setLayout(const SceneLayout& layout) override;
   // Renders `view` of the current layout (view.intrinsics must have the constructor's size).
-  SceneFrameImages render(const SceneView& view);
+  SceneFrameImages render(const SceneView& view) override;
 
  private:
   GpuMesh& gpuMesh(const SceneObject& object);
@@ -37,5 +39,8 @@ class SceneRenderer {
   std::vector<std::vector<Eigen::Vector3f>> objectAlbedo_;
   std::vector<Eigen::Vector3f> tableAlbedo_, floorAlbedo_;
 };
+
+// The factory synthesizeScenes takes: SceneRenderers, made (and used) where a GL context is current.
+SceneFrameRendererFactory openGlSceneRenderers();
 
 }  // namespace dtf::render

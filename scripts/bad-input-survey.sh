@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # `bash scripts/bad-input-survey.sh [WORKDIR]`: feeds the built `dtf` and `dtf-viewer` the bad
-# inputs of issue 9, made from the bundled demo frame, and prints one Markdown row per case:
-# what was given, the exit status, and the first error or warning line. It is the table of the
-# closing note, reproducible. It is a report, not a test: the assertions live in ctest
+# inputs it must refuse, made from the bundled demo frame, and prints one Markdown row per case:
+# what was given, the exit status, and the first error or warning line. It is a report, not a test: the assertions live in ctest
 # (tests/cli.cmake, tests/core/io_*, tests/app/*). An exit status of 128 or more (a signal) is
 # marked CRASH. Needs ImageMagick and jq (installed with apt-get when missing) and a build in
 # build/ (scripts/build.sh).
@@ -128,7 +127,7 @@ frame_copy f-metacls && sed -i 's/^1 2 /1 17 /' f-metacls/0000_meta.txt
 case_run meta_unknown_class error "meta.txt class id 17 (viewer, which reads the annotations)" -- view f-metacls/0000
 frame_copy f-gtR && jq '.objects[0].R[0] = 5.0' "$demo/0000_gt.json" >f-gtR/0000_gt.json
 mkdir -p f-gtR-set/scenes/test && cp f-gtR/* f-gtR-set/scenes/test/
-case_run gt_not_rotation_eval error "gt.json R not a rotation (through dtf eval)" -- "$dtf" eval --data f-gtR-set --detector "$assets/detector" --out e.json --threads 1
+case_run gt_not_rotation_eval error "gt.json R not a rotation (through dtf eval)" -- "$dtf" eval detector --data f-gtR-set --detector "$assets/detector" --out e.json --threads 1
 frame_copy f-gtcat && jq '.objects[0].category = "teapot"' "$demo/0000_gt.json" >f-gtcat/0000_gt.json
 case_run gt_unknown_category error "gt.json category teapot (through the viewer)" -- view f-gtcat/0000
 frame_copy f-gtsize && jq '.objects[0].size[1] = -0.1' "$demo/0000_gt.json" >f-gtsize/0000_gt.json

@@ -32,9 +32,9 @@ run_variant() {  # name config
     "$dtf" train pose --data "$data" --config "$cfg" --field "$field" --out "$out/$name" --steps "$steps" --threads 1 \
       > "$out/$name.train.log" 2>&1
   fi
-  "$dtf" eval --data "$data" --split test --stage pipeline --masks gt --no-chamfer --max-frames "$frames" \
+  "$dtf" eval pipeline --data "$data" --split test --masks gt --no-chamfer --max-frames "$frames" \
     --pose "$out/$name" --field "$field" --out "$out/$name.eval.json" --threads 1 > "$out/$name.eval.log" 2>&1
-  "$dtf" eval --data "$data" --split test --stage pipeline --masks detector --no-chamfer --max-frames "$frames" \
+  "$dtf" eval pipeline --data "$data" --split test --masks detector --no-chamfer --max-frames "$frames" \
     --detector "$root/assets/detector" --classifier "$root/assets/classifier" \
     --pose "$out/$name" --field "$field" --out "$out/$name.det.json" --threads 1 > "$out/$name.det.log" 2>&1
 }
@@ -48,7 +48,7 @@ for v in "${variants[@]}"; do
 done
 wait
 # Refinement on the full model.
-"$dtf" eval --data "$data" --split test --stage pipeline --masks gt --no-chamfer --max-frames "$frames" --refine 2 \
+"$dtf" eval pipeline --data "$data" --split test --masks gt --no-chamfer --max-frames "$frames" --refine 2 \
   --pose "$out/full" --field "$field" --out "$out/full_refine2.eval.json" --threads 2 > "$out/full_refine2.eval.log" 2>&1
 
 # The mean row of the exact-IoU table of each report (suffix: .eval for ground-truth masks,

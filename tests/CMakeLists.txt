@@ -3,6 +3,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests' scratch files go under the build folder (its owner can always write there): a root
+# run and a user's run on one machine then never meet over a fixed name in /tmp.
+set(DTF_TEST_TMPDIR ${PROJECT_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${DTF_TEST_TMPDIR})
+
 # dtf_add_test_suite(NAME FOLDER LIBS...): every tests/FOLDER/*.cpp into one executable.
 function(dtf_add_test_suite name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -15,9 +20,9 @@ function(dtf_add_test_suite name folder)
     DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DTF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     DTF_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} TEST_FILTER "-Long*" DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1;TMPDIR=${DTF_TEST_TMPDIR}")
   gtest_discover_tests(${name} TEST_FILTER "Long*" TEST_PREFIX "long." DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS long ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+    PROPERTIES LABELS long ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1;TMPDIR=${DTF_TEST_TMPDIR}")
 endfunction()
 
 dtf_add_test_suite(dtf_core_tests core dtf_core)
@@ -45,3 +50,6 @@ target_compile_definitions(dtf_bench_pointnet PRIVATE DTF_SOURCE_DIR="${PROJECT_
 if(DTF_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_subdirectory(fuzz)
 endif()
+
+# The folders' include rules (docs/ARCHITECTURE.md), checked on the sources as they are.
+add_test(NAME layers.include_rules COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)

@@ -1,4 +1,4 @@
-# Bad input through the real command line and viewer (issue 9): each case must exit non-zero with
+# Bad input through the real command line and viewer: each case must exit non-zero with
 # a message naming the file or option, never 0, never a crash (a signal). tests/cli/expect_error.sh checks.
 if(TARGET dtf AND TARGET dtf-viewer)
   set(DTF_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
@@ -6,6 +6,18 @@ if(TARGET dtf AND TARGET dtf-viewer)
   set(DTF_ASSETS ${PROJECT_SOURCE_DIR}/assets)
   set(DTF_DEMO_FRAME ${PROJECT_SOURCE_DIR}/assets/demo/clean/0000)
   file(MAKE_DIRECTORY ${DTF_BAD})
+  # dtf_help_defaults("COMMAND WORDS|REGEX" ...): `dtf COMMAND WORDS --help` shows REGEX (a default).
+  function(dtf_help_defaults)
+    foreach(help_case ${ARGN})
+      string(REPLACE "|" ";" help_parts "${help_case}")
+      list(GET help_parts 0 help_command)
+      list(GET help_parts 1 help_regex)
+      string(REPLACE " " "_" help_name "${help_command}")
+      separate_arguments(help_args UNIX_COMMAND "${help_command}")
+      add_test(NAME cli.help_defaults.${help_name} COMMAND $<TARGET_FILE:dtf> ${help_args} --help)
+      set_tests_properties(cli.help_defaults.${help_name} PROPERTIES PASS_REGULAR_EXPRESSION "${help_regex}")
+    endforeach()
+  endfunction()
   # name | regex | command...
   macro(dtf_bad_input name regex)
     add_test(NAME cli.bad.${name} COMMAND ${DTF_EXPECT} "${regex}" ${ARGN})
@@ -19,7 +31,7 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --boxes ${DTF_BAD}/b.png --threads 1)
   dtf_bad_input(category_check_unknown "--category-check" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
                 --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --category-check maybe --threads 1)
-  dtf_bad_input(eval_refine_steps_zero "--refine-steps" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
+  dtf_bad_input(eval_refine_steps_zero "--refine-steps" $<TARGET_FILE:dtf> eval pipeline --data ${DTF_BAD}
                 --refine 2 --refine-steps 0 --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(point_classifier_unknown "--point-classifier" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
                 --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --point-classifier sometimes --threads 1)
@@ -30,13 +42,13 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --config ${DTF_ASSETS}/classifier/tiny.json --out ${DTF_BAD}/cls --threads 1)
   dtf_bad_input(heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
                 --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --heading-check perhaps --threads 1)
-  dtf_bad_input(eval_objects_is_a_file "needs a folder" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
+  dtf_bad_input(eval_objects_is_a_file "needs a folder" $<TARGET_FILE:dtf> eval pipeline --data ${DTF_BAD}
                 --objects ${PROJECT_SOURCE_DIR}/README.md --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(pose_subsets_zero "--pose-subsets" $<TARGET_FILE:dtf> detect --frame ${DTF_DEMO_FRAME}
                 --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/r.json --pose-subsets 0 --threads 1)
-  dtf_bad_input(eval_pose_subsets_huge "--pose-subsets" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
+  dtf_bad_input(eval_pose_subsets_huge "--pose-subsets" $<TARGET_FILE:dtf> eval pipeline --data ${DTF_BAD}
                 --pose-subsets 1000 --out ${DTF_BAD}/e.json --threads 1)
-  dtf_bad_input(eval_heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --stage pipeline
+  dtf_bad_input(eval_heading_check_unknown "--heading-check" $<TARGET_FILE:dtf> eval pipeline --data ${DTF_BAD}
                 --heading-check perhaps --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(bench_category_check_unknown "--category-check" $<TARGET_FILE:dtf> bench --end-to-end-only
                 --frames-dir ${PROJECT_SOURCE_DIR}/assets/demo --category-check sometimes --repeats 1 --threads 1)
@@ -50,7 +62,7 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --category mug --res 16 --out ${DTF_BAD}/m.xyz --threads 1)
   dtf_bad_input(missing_field_model "nowhere" $<TARGET_FILE:dtf> field mesh --field ${DTF_BAD}/nowhere
                 --category mug --out ${DTF_BAD}/m.glb --threads 1)
-  dtf_bad_input(eval_missing_split "scenes/test" $<TARGET_FILE:dtf> eval --data ${DTF_BAD}/empty-set
+  dtf_bad_input(eval_missing_split "scenes/test" $<TARGET_FILE:dtf> eval detector --data ${DTF_BAD}/empty-set
                 --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(viewer_bad_frame "not-a-frame" $<TARGET_FILE:dtf-viewer> --headless --frames 1 --size 320x200
                 --screenshot ${DTF_BAD}/v.png ${DTF_BAD}/not-a-frame)
@@ -68,7 +80,7 @@ if(TARGET dtf AND TARGET dtf-viewer)
   # wrong frame, a folder read as JSON, a viewer exiting 0 on a broken model).
   add_test(NAME cli.bad.setup_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_bad_inputs.sh ${DTF_ASSETS} ${DTF_BAD}/made)
   set_tests_properties(cli.bad.setup_inputs PROPERTIES FIXTURES_SETUP bad_inputs)
-  dtf_bad_input(eval_frame_without_colour "0001_color.png: file not found" $<TARGET_FILE:dtf> eval --data ${DTF_BAD}/made/set-missing-colour
+  dtf_bad_input(eval_frame_without_colour "0001_color.png: file not found" $<TARGET_FILE:dtf> eval detector --data ${DTF_BAD}/made/set-missing-colour
                 --detector ${DTF_ASSETS}/detector --out ${DTF_BAD}/e.json --threads 1)
   dtf_bad_input(fit_points_not_canonical "far-points.obj: 40 of 40 points lie outside the canonical cube" $<TARGET_FILE:dtf> field fit
                 --field ${DTF_ASSETS}/field/model --points ${DTF_BAD}/made/far-points.obj --category mug --out ${DTF_BAD}/c.json --threads 1)

@@ -39,17 +39,15 @@ if(TARGET dtf AND TARGET dtf-viewer)
                 --data ${DTF_BAD} --out-dir ${DTF_BAD}/pictures --threads 1)
 
   # Options the chosen run does not read are refused, by name.
-  dtf_bad_input(eval_pipeline_options_under_stage_detector "--stage detector: does not read --refine, --category-check"
-                $<TARGET_FILE:dtf> eval --data ${DTF_BAD} --out ${DTF_BAD}/e.json --refine 2 --category-check on --threads 1)
   dtf_bad_input(eval_detector_options_under_gt_masks "--masks gt: does not read --detector-mirror" $<TARGET_FILE:dtf> eval
-                --data ${DTF_BAD} --stage pipeline --masks gt --detector-mirror on --out ${DTF_BAD}/e.json --threads 1)
+                pipeline --data ${DTF_BAD} --masks gt --detector-mirror on --out ${DTF_BAD}/e.json --threads 1)
 
   # An output in a folder that does not exist fails before the work, naming the folder.
   dtf_bad_input(detect_out_folder_missing "no/such: no such folder [(]--out" $<TARGET_FILE:dtf> detect --no-pose
                 --frame ${DTF_DEMO_FRAME} --out ${DTF_BAD}/no/such/r.json --threads 1)
   dtf_bad_input(detect_boxes_folder_missing "no/such: no such folder [(]--boxes" $<TARGET_FILE:dtf> detect
                 --frame ${DTF_DEMO_FRAME} --out ${DTF_BAD}/r.json --boxes ${DTF_BAD}/no/such/b.png --threads 1)
-  dtf_bad_input(eval_out_folder_missing "no/such: no such folder [(]--out" $<TARGET_FILE:dtf> eval --data ${DTF_BAD}
+  dtf_bad_input(eval_out_folder_missing "no/such: no such folder [(]--out" $<TARGET_FILE:dtf> eval detector --data ${DTF_BAD}
                 --out ${DTF_BAD}/no/such/e.json --threads 1)
   dtf_bad_input(field_out_folder_missing "no/such: no such folder [(]--out" $<TARGET_FILE:dtf> field mesh --category mug
                 --res 16 --out ${DTF_BAD}/no/such/m.glb --threads 1)
@@ -63,7 +61,7 @@ if(TARGET dtf AND TARGET dtf-viewer)
   dtf_bad_input(bare_dtf_train "Subcommands:" $<TARGET_FILE:dtf> train)
 
   # Defaults in --help.
-  foreach(help_case
+  dtf_help_defaults(
           "synth|--scenes INT=10"
           "synth instances|--per-category INT=10"
           "synth sheet|--frames INT.*=2"
@@ -71,14 +69,6 @@ if(TARGET dtf AND TARGET dtf-viewer)
           "field mesh|--res INT.*=[0-9]+"
           "train field|--split TEXT=train"
           "metrics|--iou TEXT.*=exact")
-    string(REPLACE "|" ";" help_parts "${help_case}")
-    list(GET help_parts 0 help_command)
-    list(GET help_parts 1 help_regex)
-    string(REPLACE " " "_" help_name "${help_command}")
-    separate_arguments(help_args UNIX_COMMAND "${help_command}")
-    add_test(NAME cli.help_defaults.${help_name} COMMAND $<TARGET_FILE:dtf> ${help_args} --help)
-    set_tests_properties(cli.help_defaults.${help_name} PROPERTIES PASS_REGULAR_EXPRESSION "${help_regex}")
-  endforeach()
 endif()
 
 # `dtf synth` writes what the frames need and says what it wrote: the meshes, no SDF samples

@@ -4,6 +4,10 @@
 if(TARGET dtf_app_tests AND TARGET dtf_viewer)
   target_link_libraries(dtf_app_tests PRIVATE dtf_viewer)
 endif()
+# So do `dtf`'s commands: the tests parse their command lines (pipeline_settings_entry_points_test.cpp).
+if(TARGET dtf_app_tests AND TARGET dtf_cli)
+  target_link_libraries(dtf_app_tests PRIVATE dtf_cli)
+endif()
 
 if(TARGET dtf-viewer)
   # The real window path: GLFW needs an X display, so it runs inside a virtual one.
@@ -76,7 +80,7 @@ if(TARGET dtf)
   set(DTF_OVR ${CMAKE_CURRENT_BINARY_DIR}/decoding-overrides)
   add_test(NAME cli.decoding_overrides_reach_the_reports
            COMMAND bash -c "set -e; rm -rf '${DTF_OVR}'; mkdir -p '${DTF_OVR}/set/scenes'; ln -s '${PROJECT_SOURCE_DIR}/assets/demo/clean' '${DTF_OVR}/set/scenes/test'
-             '$<TARGET_FILE:dtf>' eval --data '${DTF_OVR}/set' --stage pipeline --no-chamfer --max-frames 1 --weak-score-threshold 0 --pose-subsets 2 --detector-mirror on --mug-heading on --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --out '${DTF_OVR}/e.json' --threads 1
+             '$<TARGET_FILE:dtf>' eval pipeline --data '${DTF_OVR}/set' --no-chamfer --max-frames 1 --weak-score-threshold 0 --pose-subsets 2 --detector-mirror on --mug-heading on --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --out '${DTF_OVR}/e.json' --threads 1
              grep -q '\"weak_score_threshold\": 0.0' '${DTF_OVR}/e.json' && grep -q '\"pose_subsets\": 2' '${DTF_OVR}/e.json' && grep -q '\"detector_mirror\": true' '${DTF_OVR}/e.json' && grep -q '\"mug_heading\": true' '${DTF_OVR}/e.json'
              '$<TARGET_FILE:dtf>' detect --frame '${PROJECT_SOURCE_DIR}/assets/demo/clean/0000' --detector '${PROJECT_SOURCE_DIR}/assets/detector' --pose '${PROJECT_SOURCE_DIR}/assets/pose' --field '${PROJECT_SOURCE_DIR}/assets/field/model' --classifier '${PROJECT_SOURCE_DIR}/assets/classifier' --weak-score-threshold 0.1 --pose-subsets 3 --out '${DTF_OVR}/r.json' --threads 1
              grep -q '\"pose_subsets\": 3' '${DTF_OVR}/r.json' && echo overrides-ok")
@@ -85,7 +89,8 @@ if(TARGET dtf)
 endif()
 
 if(TARGET dtf)
-  # `dtf train detector --init`: a tiny detector trained on the clean demo frames, then trained
+  # `dtf train detector --init`: a tiny detector trained on the clean demo frames (twice: the same
+  # losses, the config's seed makes the initial weights), then trained
   # further from its weights (training.json names them); the shipped detector's weights, which
   # do not fit the tiny config's network, are refused with the file named.
   set(DTF_FT ${CMAKE_CURRENT_BINARY_DIR}/detector-init)
@@ -94,6 +99,8 @@ if(TARGET dtf)
              '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --out '${DTF_FT}/first' --threads 1
              '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --init '${DTF_FT}/first' --out '${DTF_FT}/second' --threads 1 > '${DTF_FT}/second.txt'
              grep -q 'starting from the weights of' '${DTF_FT}/second.txt'
+             '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --out '${DTF_FT}/again' --threads 1 > /dev/null
+             diff <(sed 's/,[^,]*$//' '${DTF_FT}/first/training_log.csv') <(sed 's/,[^,]*$//' '${DTF_FT}/again/training_log.csv')
              grep -q '\"init\": \".*first\"' '${DTF_FT}/second/training.json'
              if '$<TARGET_FILE:dtf>' train detector --data '${DTF_FT}/set' --config '${PROJECT_SOURCE_DIR}/assets/detector/train_config_tiny.json' --init '${PROJECT_SOURCE_DIR}/assets/detector' --out '${DTF_FT}/third' --threads 1 2> '${DTF_FT}/err.txt'; then exit 1; fi
              grep -q 'detector/detector.pt' '${DTF_FT}/err.txt' && echo init-ok")

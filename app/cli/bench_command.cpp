@@ -1,48 +1,48 @@
-// `dtf bench [--frames-dir DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [--category-check M]
-// [--heading-check M] [--point-classifier on|off] [--pose-subsets K]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default the shipped demo). Every frame
+// `dtf bench [--frames-dir DIR] [--out BENCH.json] [--repeats N] [--refine N] [--threads N] [the pipeline's options,
+// app/options/pipeline_flags.h]`: how fast the pipeline is, per stage, on a folder of NOCS-layout frames (default the shipped demo). Every frame
 // runs `repeats` times as `dtf detect` runs it (detector, peaks, pose regression: the end-to-end
 // FPS), then once with the optional stages (IR refinement, code inference, mesh extraction) to
 // time them per object. Medians over all runs. BENCH.json:
 //   {"fps_end_to_end":, "stages_ms": {"detector", "peaks", "point_classifier" (per frame), "pose_per_object",
 //    "code_inference_per_object",
 //    "category_check", "heading_check" (per frame, 0 unless --category-check / --heading-check on),
-//    "mesh_extraction_per_object", "refinement_per_object", "end_to_end"}, "threads":, "resolution": [w, h], ...}
+//    "mesh_extraction_per_object", "refinement_per_object", "end_to_end" (PipelineTiming::totalMs)}, "threads":, "resolution": [w, h], ...}
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
 #include "app/cli/command.h"
-#include "app/cli/decoding_options.h"
-#include "core/common/median.h"
-#include "core/common/number_format.h"
+#include "app/cli/pipeline_commands.h"
 #include "app/cli/shared_options.h"
+#include "app/options/pipeline_flags.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/median.h"
+#include "core/common/number_format.h"
 #include "core/io/nocs_frame_reader.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_weights_export.h"
-#include "core/nets/pipeline_estimator.h"
-#include "core/nets/pose_model_io.h"
-#include "core/nets/torch_runtime.h"
-#include "core/nets/training_progress_bar.h"
+#include "core/training/progress_bar.h"
+#include "nets/detector/model.h"
+#include "nets/field/model_io.h"
+#include "nets/pipeline/estimator.h"
+#include "nets/pipeline/settings.h"
+#include "nets/pose/model_io.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::cli {
 namespace {
 
 struct BenchArgs {
-  // Empty model folders are the shipped ones (shared_options.h).
-  std::string frames = shippedAssetPath("demo"), out, detector, pose, field, device = "cpu";
-  int repeats = 5, refine = 2, threads = 0;
-  int poseSubsets = nets::PipelineOptions{}.poseSubsets;
-  std::string detectorMirror = "auto";
-  std::string mugHeading = "auto";
-  std::string categoryCheck = "auto";  // of the end-to-end runs, which do not refine: auto is off
-  std::string headingCheck = "auto";   // the same
-  std::string pointClassifier = "on", classifier;
-  bool endToEndOnly = false;           // skip the optional stages' pass (it takes minutes)
+  std::string frames = shippedAssetPath("demo"), out, device = "cpu";
+  int repeats = 5, threads = 0;
+  // Its refineIterations are those of the refinement stage's pass; the end-to-end runs, which
+  // the table reports, do not refine, and their auto switches resolve as without refinement.
+  nets::PipelineSettings pipeline = [] {
+    nets::PipelineSettings s;
+    s.refineIterations = 2;
+    return s;
+  }();
+  bool endToEndOnly = false;  // skip the optional stages' pass (it takes minutes)
 };
 
 // The frames of `folder`, or when it holds none those of its subfolders (assets/demo keeps its
@@ -62,36 +62,30 @@ std::vector<std::string> framesToBenchmark(const std::string& folder) {
 }
 
 void runBench(const BenchArgs& a) {
-  // A bad mode fails before the models load.
-  const bool categoryCheck = nets::categoryCheckEnabled(a.categoryCheck, 0, a.pointClassifier == "on");
-  const bool headingCheck = nets::headingCheckEnabled(a.headingCheck, 0);
   requireOutputFolder(a.out, "--out");
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
-  nets::DetectorModel detector = nets::DetectorModel::load(a.detector, device);
-  // The end-to-end runs, which the table reports, do not refine: auto is off for them.
-  applyDetectorMirror(detector, a.detectorMirror, 0);
-  nets::PoseNetwork pose = nets::loadPoseModel(a.pose, device);
-  nets::FieldModel field = nets::loadFieldModel(a.field, device);
+  const nets::ResolvedPipelineSettings endToEndSettings = a.pipeline.resolve(0);
+  nets::DetectorModel detector = nets::DetectorModel::load(a.pipeline.detector, device);
+  nets::configureDetector(endToEndSettings, detector);
+  nets::PoseNetwork pose = nets::loadPoseModel(a.pipeline.pose, device);
+  nets::FieldModel field = nets::loadFieldModel(a.pipeline.field, device);
   std::vector<std::string> prefixes = framesToBenchmark(a.frames);
 
   std::vector<double> det, peaks, classifier, posePerObject, check, heading, endToEnd, refine, code, mesh;
   int width = 0, height = 0, objects = 0;
-  nets::PipelineOptions plain;
-  plain.poseSubsets = a.poseSubsets;
-  plain.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifier);
-  plain.categoryCheck.enabled = categoryCheck;
-  if (plain.categoryCheck.enabled) plain.categoryCheck.shapes = nets::categoryShapeSet(field);
-  plain.headingCheck.enabled = headingCheck;
-  plain.headingCheck.localEnabled = nets::mugHeadingEnabled(a.mugHeading, 0);
-  if (plain.headingCheck.enabled || plain.headingCheck.localEnabled) plain.headingCheck.weights = nets::plainFieldWeights(field);
-  nets::PipelineOptions full;
-  full.refineIterations = a.refine;
-  full.poseSubsets = a.poseSubsets;
+  const nets::PipelineOptions plain =
+      nets::pipelineOptions(endToEndSettings, field, nets::loadPointClassifierFor(endToEndSettings));
+  // The optional stages' pass times refinement, code inference and meshes alone: no point
+  // classifier, no checks.
+  nets::PipelineSettings optionalStages = a.pipeline;
+  optionalStages.pointClassifier = false;
+  optionalStages.categoryCheck = optionalStages.headingCheck = optionalStages.mugHeading = nets::Switch::Off;
+  nets::PipelineOptions full = nets::pipelineOptions(optionalStages.resolve(a.pipeline.refineIterations), field, nullptr);
   full.inferCode = true;
   full.meshes = true;
   // Minutes on the full demo set: a line on stderr keeps the wait from looking like a hang.
-  nets::TrainingProgressBar bar("bench frames", static_cast<int>(prefixes.size()), std::cerr);
+  TrainingProgressBar bar("bench frames", static_cast<int>(prefixes.size()), std::cerr);
   int framesDone = 0;
   for (const std::string& prefix : prefixes) {
     bar.update(framesDone++);
@@ -100,9 +94,8 @@ void runBench(const BenchArgs& a) {
     height = frame.depthMm.rows;
     nets::runPipeline(detector, pose, field, frame, plain);  // warm-up
     for (int r = 0; r < a.repeats; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
       nets::PipelineResult res = nets::runPipeline(detector, pose, field, frame, plain);
-      endToEnd.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      endToEnd.push_back(res.timing.totalMs());
       det.push_back(res.timing.detectorMs);
       peaks.push_back(res.timing.peaksMs);
       classifier.push_back(res.timing.classifierMs);
@@ -133,14 +126,14 @@ void runBench(const BenchArgs& a) {
                         {"mesh_extraction_per_object", median(mesh)},
                         {"refinement_per_object", median(refine)},
                         {"end_to_end", e2e}}},
-                      {"refine_iterations", a.refine},
+                      {"refine_iterations", a.pipeline.refineIterations},
                       {"point_classifier", plain.pointCategory.classifier != nullptr},
                       {"category_check", plain.categoryCheck.enabled},
                       {"heading_check", plain.headingCheck.enabled},
                       {"mug_heading", plain.headingCheck.localEnabled},
                       {"threads", torch::get_num_threads()},
-                      {"pose_subsets", a.poseSubsets},
-                      {"detector_mirror", a.detectorMirror == "on"},
+                      {"pose_subsets", a.pipeline.poseSubsets},
+                      {"detector_mirror", detector.mirrorAverage},
                       {"device", a.device},
                       {"resolution", {width, height}},
                       {"detector_input", {detector.config.inputWidth, detector.config.inputHeight}},
@@ -151,14 +144,14 @@ void runBench(const BenchArgs& a) {
             << " FPS at " << width << "x" << height << ", " << torch::get_num_threads() << " thread(s)\n"
             << "  detector " << duration(median(det)) << ", peaks " << duration(median(peaks));
   if (plain.pointCategory.classifier) std::cout << ", point classifier " << duration(median(classifier)) << "/frame";
-  std::cout << ", pose " << duration(median(posePerObject)) << "/object (" << a.poseSubsets << " point subset"
-            << (a.poseSubsets == 1 ? "" : "s") << ")";
+  std::cout << ", pose " << duration(median(posePerObject)) << "/object (" << a.pipeline.poseSubsets << " point subset"
+            << (a.pipeline.poseSubsets == 1 ? "" : "s") << ")";
   if (plain.categoryCheck.enabled) std::cout << ", category check " << duration(median(check)) << "/frame";
   if (plain.headingCheck.enabled || plain.headingCheck.localEnabled)
     std::cout << ", heading check " << duration(median(heading)) << "/frame";
   std::cout << "\n";
   if (!a.endToEndOnly)
-    std::cout << "  optional: refinement (" << a.refine << " it.) " << duration(median(refine)) << "/object, code inference "
+    std::cout << "  optional: refinement (" << a.pipeline.refineIterations << " it.) " << duration(median(refine)) << "/object, code inference "
               << duration(median(code)) << "/object, mesh extraction " << duration(median(mesh)) << "/object\n";
   if (!a.out.empty()) {
     writeBytesAtomically(a.out, j.dump(2) + "\n");
@@ -166,38 +159,32 @@ void runBench(const BenchArgs& a) {
   }
 }
 
-void registerBench(CLI::App& app) {
+}  // namespace
+
+CLI::App* addBenchCommand(CLI::App& app, SettingsProbe probe) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "time the pipeline per stage (median ms) and end to end (FPS)");
   cmd->add_option("--frames-dir", args->frames, "folder of NOCS-layout frames (or of folders of them)")->capture_default_str();
   addRenamedOption(cmd, "--frames", "--frames-dir");
   cmd->add_option("--out", args->out, "BENCH.json");
   cmd->add_option("--repeats", args->repeats, "runs per frame for the end-to-end timing")->capture_default_str();
-  cmd->add_option("--refine", args->refine, "IR iterations timed as the refinement stage")->capture_default_str();
-  addPoseSubsetsOption(cmd, args->poseSubsets);
-  addDetectorMirrorOption(cmd, args->detectorMirror);
-  addMugHeadingOption(cmd, args->mugHeading);
+  options::addModelFolderFlags(cmd, args->pipeline);
+  options::addPipelineFlags(cmd, args->pipeline);
+  cmd->get_option("--refine")->description(
+      "IR iterations timed as the refinement stage (the end-to-end runs do not refine: there, auto switches are off)");
   cmd->add_flag("--end-to-end-only", args->endToEndOnly,
                "time only the end-to-end runs (no refinement, code inference or meshes)");
-  cmd->add_option("--category-check", args->categoryCheck,
-                  "auto, on or off: the category check in the end-to-end runs (auto: off, as they do not refine)")
-      ->check(CLI::IsMember({"auto", "on", "off"}))
-      ->capture_default_str();
-  cmd->add_option("--heading-check", args->headingCheck,
-                  "auto, on or off: the heading check in the end-to-end runs (auto: off, as they do not refine)")
-      ->capture_default_str();
-  cmd->add_option("--point-classifier", args->pointClassifier, "on or off: the point classifier in every run")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  addClassifierOption(cmd, args->classifier);
-  addDetectorOption(cmd, args->detector);
-  addPoseOption(cmd, args->pose);
-  addFieldOption(cmd, args->field);
   addDeviceOption(cmd, args->device);
   addThreadsOption(cmd, args->threads);
-  cmd->callback([args] { runBench(*args); });
+  cmd->callback([args, probe] {
+    if (probe) probe(args->pipeline);
+    else runBench(*args);
+  });
+  return cmd;
 }
 
+namespace {
+void registerBench(CLI::App& app) { addBenchCommand(app); }
 }  // namespace
 DTF_REGISTER_COMMAND(registerBench)
 }  // namespace dtf::cli

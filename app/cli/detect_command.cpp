@@ -10,58 +10,52 @@
 //                      frame's size (K is the object's index in "objects").
 // With a pose model (--pose, default the shipped one; off with --no-pose) each object also gets "R",
 // "t", "size" (the `dtf metrics` object format), a refined "code" and "pose_points"
-// (core/nets/pipeline_pose_stage.h); --refine N runs IR, --meshes DIR writes a .glb per object at
+// (nets/pipeline/pose_stage.h); --refine N runs IR, --meshes DIR writes a .glb per object at
 // its pose, --boxes PNG draws predicted (red) and true (green) boxes.
 // Every file is written atomically. Later stages (pose, size, mesh) plug in as DetectionStages
-// (core/nets/detector_stage.h): see makeStages below.
+// (nets/pipeline/stage.h): see makeStages below.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/command.h"
-#include "app/cli/decoding_options.h"
-#include "core/common/number_format.h"
+#include "app/cli/pipeline_commands.h"
 #include "app/cli/shared_options.h"
+#include "app/options/pipeline_flags.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/number_format.h"
 #include "core/io/frame_prefix.h"
 #include "core/io/frame_warnings.h"
+#include "core/io/image_file.h"
 #include "core/io/nocs_frame_reader.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/detector_overlay.h"
-#include "core/nets/detector_stage.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/pipeline_pose_stage.h"
-#include "core/nets/pose_model_io.h"
-#include "core/nets/torch_runtime.h"
+#include "nets/detector/model.h"
+#include "nets/detector/overlay.h"
+#include "nets/field/model_io.h"
+#include "nets/pipeline/pose_stage.h"
+#include "nets/pipeline/settings.h"
+#include "nets/pipeline/stage.h"
+#include "nets/pose/model_io.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::cli {
 namespace {
 
 struct DetectArgs {
-  std::string frame, out, model, overlay, device = "cpu";
+  std::string frame, out, overlay, device = "cpu";
   int threads = 0;
-  // The pose stage: on when the pose model folder exists (or is given). Empty model folders are
-  // the shipped ones (shared_options.h).
-  std::string poseModel, fieldModel, meshes, boxes;
-  int refine = 0;
-  int poseSubsets = nets::PipelineOptions{}.poseSubsets;
-  std::optional<double> weakScoreThreshold;  // overrides the detector config's
-  std::string detectorMirror = "auto";
-  std::string mugHeading = "auto";
+  // The models and the pipeline's options. The pose stage is on when the pose model folder holds
+  // a model.
+  nets::PipelineSettings pipeline;
+  std::string meshes, boxes;
   bool noPose = false;
-  std::string categoryCheck = "auto", headingCheck = "auto";
-  std::string pointClassifier = "on", classifierModel;
 };
 
 void writePng(const std::filesystem::path& file, const cv::Mat& image) {
   if (file.extension() != ".png") throw InputError(file.string(), "must be a .png file name (the picture is a PNG)");
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw InputError(file.string(), "cannot encode the PNG");
-  writeBytesAtomically(file, std::string(bytes.begin(), bytes.end()));
+  writePngAtomically(file, image);
 }
 
 // Extension point: the stages that run after the detector, built from the command's options (the
@@ -70,9 +64,9 @@ void writePng(const std::filesystem::path& file, const cv::Mat& image) {
 class OwnedPoseStage : public nets::DetectionStage {
  public:
   OwnedPoseStage(const DetectArgs& a, torch::Device device)
-      : pose_(nets::loadPoseModel(a.poseModel, device)),
-        field_(nets::loadFieldModel(a.fieldModel, device)),
-        stage_(pose_, field_, options(a), a.meshes, a.boxes) {}
+      : pose_(nets::loadPoseModel(a.pipeline.pose, device)),
+        field_(nets::loadFieldModel(a.pipeline.field, device)),
+        stage_(pose_, field_, options(a, field_), a.meshes, a.boxes) {}
   std::string name() const override { return stage_.name(); }
   const nets::PipelineTiming& lastTiming() const { return stage_.lastTiming(); }
   void run(const RgbdFrame& frame, const std::vector<nets::Detection>& detections, nlohmann::json& objects,
@@ -81,15 +75,9 @@ class OwnedPoseStage : public nets::DetectionStage {
   }
 
  private:
-  static nets::PipelineOptions options(const DetectArgs& a) {
-    nets::PipelineOptions o;
-    o.refineIterations = a.refine;
-    o.poseSubsets = a.poseSubsets;
-    o.pointCategory.classifier = nets::pointClassifierFor(a.pointClassifier, a.classifierModel);
-    o.categoryCheck.enabled = nets::categoryCheckEnabled(a.categoryCheck, a.refine, o.pointCategory.classifier != nullptr);
-    o.headingCheck.enabled = nets::headingCheckEnabled(a.headingCheck, a.refine);
-    o.headingCheck.localEnabled = nets::mugHeadingEnabled(a.mugHeading, a.refine);
-    return o;
+  static nets::PipelineOptions options(const DetectArgs& a, nets::FieldModel& field) {
+    const nets::ResolvedPipelineSettings resolved = a.pipeline.resolve(a.pipeline.refineIterations);
+    return nets::pipelineOptions(resolved, field, nets::loadPointClassifierFor(resolved));
   }
   nets::PoseNetwork pose_;
   nets::FieldModel field_;
@@ -98,16 +86,16 @@ class OwnedPoseStage : public nets::DetectionStage {
 
 std::vector<std::unique_ptr<OwnedPoseStage>> makeStages(const DetectArgs& a) {
   std::vector<std::unique_ptr<OwnedPoseStage>> stages;
-  const bool havePose = std::filesystem::exists(std::filesystem::path(a.poseModel) / "pose_manifest.json");
+  const bool havePose = std::filesystem::exists(std::filesystem::path(a.pipeline.pose) / "pose_manifest.json");
   if (a.noPose) {
-    if (a.refine > 0 || !a.meshes.empty() || !a.boxes.empty())
+    if (a.pipeline.refineIterations > 0 || !a.meshes.empty() || !a.boxes.empty())
       throw InputError("--no-pose", "--refine, --meshes and --boxes need the pose stage (drop --no-pose)");
     return stages;
   }
   if (!havePose) {
-    if (a.refine > 0 || !a.meshes.empty() || !a.boxes.empty())
-      throw InputError(a.poseModel, "--refine, --meshes and --boxes need a trained pose model (pose_manifest.json) here");
-    std::cout << "note: no pose model in " << a.poseModel << ": detections only\n";
+    if (a.pipeline.refineIterations > 0 || !a.meshes.empty() || !a.boxes.empty())
+      throw InputError(a.pipeline.pose, "--refine, --meshes and --boxes need a trained pose model (pose_manifest.json) here");
+    std::cout << "note: no pose model in " << a.pipeline.pose << ": detections only\n";
     return stages;
   }
   stages.push_back(std::make_unique<OwnedPoseStage>(a, nets::parseDevice(a.device)));
@@ -133,9 +121,8 @@ void runDetect(DetectArgs a) {
   requireOutputFolder(a.boxes, "--boxes");
   torch::Device device = nets::parseDevice(a.device);
   auto t0 = std::chrono::steady_clock::now();
-  nets::DetectorModel model = nets::DetectorModel::load(a.model, device);
-  applyWeakScore(model, a.weakScoreThreshold);
-  applyDetectorMirror(model, a.detectorMirror, a.refine);
+  nets::DetectorModel model = nets::DetectorModel::load(a.pipeline.detector, device);
+  nets::configureDetector(a.pipeline.resolve(a.pipeline.refineIterations), model);
   // The later stages' models load before the frame is read, so a bad pose model fails first too.
   auto stages = makeStages(a);
   const double loadMs = msSince(t0);
@@ -197,7 +184,7 @@ void runDetect(DetectArgs a) {
   timingJson["total"] = msSince(start);
   t0 = std::chrono::steady_clock::now();
   nlohmann::json result = {{"frame", a.frame},
-                           {"model", a.model},
+                           {"model", a.pipeline.detector},
                            {"image_size", {frame.colorBgr.cols, frame.colorBgr.rows}},
                            {"timing_ms", timingJson},
                            {"objects", objects}};
@@ -211,7 +198,9 @@ void runDetect(DetectArgs a) {
   std::cout << ", writing " << duration(writeMs) << "\n";
 }
 
-void registerDetect(CLI::App& app) {
+}  // namespace
+
+CLI::App* addDetectCommand(CLI::App& app, SettingsProbe probe) {
   auto args = std::make_shared<DetectArgs>();
   CLI::App* cmd = app.add_subcommand(
       "detect",
@@ -220,43 +209,26 @@ void registerDetect(CLI::App& app) {
   cmd->add_option("--frame", args->frame, "frame prefix DIR/NNNN (NNNN_color.png, NNNN_depth.png), or one of its files")
       ->required();
   cmd->add_option("--out", args->out, "RESULT.json (masks are written beside it)")->required();
-  addDetectorOption(cmd, args->model);
+  options::addModelFolderFlags(cmd, args->pipeline);
+  cmd->get_option("--pose")->description(
+      "pose model folder (adds R, t, size per object when it exists; default: the shipped one)");
   addRenamedOption(cmd, "--model", "--detector");
   cmd->add_option("--overlay", args->overlay, "also write a PNG with masks, peaks and categories drawn");
   addDeviceOption(cmd, args->device);
   addThreadsOption(cmd, args->threads);
-  addPoseOption(cmd, args->poseModel)
-      ->description("pose model folder (adds R, t, size per object when it exists; default: the shipped one)");
-  addFieldOption(cmd, args->fieldModel, "codes, refinement, meshes: ");
-  cmd->add_option("--refine", args->refine, "IR refinement iterations (0 = the pose regression alone)")
-      ->capture_default_str();
-  addWeakScoreOption(cmd, args->weakScoreThreshold);
-  addDetectorMirrorOption(cmd, args->detectorMirror);
-  addMugHeadingOption(cmd, args->mugHeading);
-  addPoseSubsetsOption(cmd, args->poseSubsets);
-  cmd->add_option("--point-classifier", args->pointClassifier,
-                  "on or off: the point classifier's opinion on each detection's category from its masked depth, "
-                  "before the pose (objects it renames keep the detector's in \"detected_category\")")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  addClassifierOption(cmd, args->classifierModel);
-  cmd->add_option("--category-check", args->categoryCheck,
-                  "auto (on with --refine when the point classifier is off), on or off: a second opinion on each detection's category from the fit "
-                  "of the plausible categories' shapes (about 70 ms per object; objects it renames keep the "
-                  "detector's in \"detected_category\")")
-      ->check(CLI::IsMember({"auto", "on", "off"}))
-      ->capture_default_str();
-  cmd->add_option("--heading-check", args->headingCheck,
-                  "auto (on with --refine), on or off: turn each camera and laptop to the heading at which its "
-                  "shape fits the points best, before refinement")
-      ->check(CLI::IsMember({"auto", "on", "off"}))
-      ->capture_default_str();
+  options::addPipelineFlags(cmd, args->pipeline);
   cmd->add_option("--meshes", args->meshes, "write each object's mesh at its pose as DIR/RESULT_object_K.glb");
   cmd->add_option("--boxes", args->boxes, "write a PNG with predicted (red) and true (green, from PREFIX_gt.json) boxes");
   cmd->add_flag("--no-pose", args->noPose, "detections only, even when a pose model exists");
-  cmd->callback([args] { runDetect(*args); });
+  cmd->callback([args, probe] {
+    if (probe) probe(args->pipeline);
+    else runDetect(*args);
+  });
+  return cmd;
 }
 
+namespace {
+void registerDetect(CLI::App& app) { addDetectCommand(app); }
 }  // namespace
 DTF_REGISTER_COMMAND(registerDetect)
 }  // namespace dtf::cli

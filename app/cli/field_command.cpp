@@ -1,8 +1,8 @@
 // `dtf field mesh|fit|eval|export|bench-mesh`: using a trained deformable template field.
 //   mesh        marching cubes of a category template, a training instance, a code file, or a blend
 //   fit         code inference from an observed point cloud (canonical frame) -> code JSON
-//   eval        the shape benchmark of issue 5 -> FIELD.json and a table
-//   export      the weights in the plain .dtfw format (core/nets/field_weights_format.md)
+//   eval        the shape benchmark -> FIELD.json and a table
+//   export      the weights in the plain .dtfw format (nets/field/weights_format.md)
 //   bench-mesh  mesh extraction time at 64^3 and 128^3, dense vs sparse, in one run
 //   pictures    templates, reconstructions beside the truth, an interpolation strip (PNG)
 //   thin-parts  do reconstructions keep the truth's thin walls, lids and handles? -> JSON and a table
@@ -13,31 +13,31 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "app/cli/command.h"
-#include "core/common/median.h"
-#include "core/common/number_format.h"
 #include "app/cli/shared_options.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json_file.h"
+#include "core/common/median.h"
+#include "core/common/number_format.h"
 #include "core/field/dense_layer.h"
 #include "core/field/field_mesh.h"
 #include "core/field/field_weights.h"
+#include "core/field/mesh_snapshot.h"
 #include "core/io/gltf_export.h"
 #include "core/io/gltf_scene.h"
+#include "core/io/image_file.h"
 #include "core/io/mesh_file.h"
-#include "core/nets/field_code_inference.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
-#include "core/nets/field_shape_benchmark.h"
-#include "core/nets/field_snapshot.h"
-#include "core/nets/field_thin_parts.h"
-#include "core/nets/field_weights_export.h"
-#include "core/nets/torch_runtime.h"
-#include "core/nets/training_progress_bar.h"
+#include "core/training/progress_bar.h"
+#include "nets/field/code_inference.h"
+#include "nets/field/model_io.h"
+#include "nets/field/query.h"
+#include "nets/field/shape_benchmark.h"
+#include "nets/field/thin_parts.h"
+#include "nets/field/weights_export.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::cli {
 namespace {
@@ -150,7 +150,7 @@ void runFit(const FieldArgs& a) {
   }
   nets::CodeFitData data = nets::fitDataFromObservedPoints(cloud.vertices, dir);
   const int steps = model.net->config.inferenceSteps * (a.category.empty() ? static_cast<int>(kCategories.size()) : 1);
-  nets::TrainingProgressBar bar(a.category.empty() ? "fit (all six categories)" : "fit", steps, std::cerr);
+  TrainingProgressBar bar(a.category.empty() ? "fit (all six categories)" : "fit", steps, std::cerr);
   bar.update(0);
   const nets::CodeFitProgress progress = [&](int done, int) { bar.update(done); };
   nets::CodeFitResult r =
@@ -170,7 +170,7 @@ void runEval(const FieldArgs& a) {
   torch::Device device = nets::parseDevice(a.device);
   nets::FieldModel model = nets::loadFieldModel(a.model, device);
   std::vector<nets::BenchmarkInstance> instances;
-  for (auto& s : nets::loadFieldShapes(a.data, a.split, a.maxPerCategory)) {
+  for (auto& s : loadFieldShapes(a.data, a.split, a.maxPerCategory)) {
     auto meshFile = std::filesystem::path(a.data) / "instances" / a.split / (s.name + ".ply");
     instances.push_back({std::move(s), readTriangleMesh(meshFile)});
   }
@@ -178,7 +178,7 @@ void runEval(const FieldArgs& a) {
   o.from = a.from;
   o.resolution = a.resolution;
   o.device = device;
-  nets::TrainingProgressBar bar("eval " + a.from, static_cast<int>(instances.size()), std::cerr);
+  TrainingProgressBar bar("eval " + a.from, static_cast<int>(instances.size()), std::cerr);
   o.progress = [&](int done, int) { bar.update(done); };
   nlohmann::json result = nets::runShapeBenchmark(model, instances, o);
   bar.finish();
@@ -281,9 +281,7 @@ cv::Mat labelled(cv::Mat img, const std::string& text) {
 }
 
 void writePng(const std::filesystem::path& file, const cv::Mat& img) {
-  std::vector<uchar> png;
-  cv::imencode(".png", img, png);
-  writeBytesAtomically(file, std::string(png.begin(), png.end()));
+  writePngAtomically(file, img);
   std::cout << "wrote " << file.string() << "\n";
 }
 
@@ -295,10 +293,10 @@ void runPictures(const FieldArgs& a) {
   std::filesystem::create_directories(a.outDir);
   nets::FieldMeshOptions mo{a.viewResolution, true};
   std::vector<cv::Mat> row;
-  nets::TrainingProgressBar templateBar("templates", static_cast<int>(kCategories.size()), std::cerr);
+  TrainingProgressBar templateBar("templates", static_cast<int>(kCategories.size()), std::cerr);
   templateBar.update(0);
   for (Category c : kCategories) {
-    row.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, nets::categoryTemplateCode(model, c), mo, device), size, templColor),
+    row.push_back(labelled(snapshotMesh(nets::extractFieldMesh(model, nets::categoryTemplateCode(model, c), mo, device), size, templColor),
                            "template " + categoryName(c)));
     templateBar.update(static_cast<int>(row.size()));
   }
@@ -309,16 +307,16 @@ void runPictures(const FieldArgs& a) {
   // Reconstructions of unseen test instances (code fitted from their SDF samples) over the truth:
   // the first instance per category of each data set, a truth row and a fit row per data set
   // (one set per seed: a seed that happens to be kind to thin parts does not hide the others).
-  std::vector<std::pair<std::string, std::vector<nets::FieldShape>>> sets;
+  std::vector<std::pair<std::string, std::vector<FieldShape>>> sets;
   int toFit = 0;
   size_t columns = 0;
   for (const std::string& dir : a.dataDirs) {
-    sets.emplace_back(std::filesystem::path(dir).filename().string(), nets::loadFieldShapes(dir, a.split, 1));
+    sets.emplace_back(std::filesystem::path(dir).filename().string(), loadFieldShapes(dir, a.split, 1));
     if (sets.back().first.empty()) sets.back().first = std::filesystem::path(dir).parent_path().filename().string();
     toFit += static_cast<int>(sets.back().second.size());
     columns = std::max(columns, sets.back().second.size());
   }
-  nets::TrainingProgressBar fitBar("reconstructions (fit + mesh)", toFit, std::cerr);
+  TrainingProgressBar fitBar("reconstructions (fit + mesh)", toFit, std::cerr);
   fitBar.update(0);
   int fitted = 0;
   std::vector<cv::Mat> rows;
@@ -328,8 +326,8 @@ void runPictures(const FieldArgs& a) {
       TriangleMesh truth = readTriangleMesh(std::filesystem::path(a.dataDirs[d]) / "instances" / a.split / (s.name + ".ply"));
       nets::CodeFitResult fit = nets::fitCode(model, s.category, nets::FitTarget::DeformationCode,
                                               nets::fitDataFromSdfSamples(s.samples), device);
-      top.push_back(labelled(nets::snapshotMesh(truth, size, truthColor), "truth " + s.name + ", " + sets[d].first));
-      bottom.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, fit.code, mo, device), size, fieldColor),
+      top.push_back(labelled(snapshotMesh(truth, size, truthColor), "truth " + s.name + ", " + sets[d].first));
+      bottom.push_back(labelled(snapshotMesh(nets::extractFieldMesh(model, fit.code, mo, device), size, fieldColor),
                                 "field fit"));
       fitBar.update(++fitted);
     }
@@ -363,14 +361,14 @@ void runPictures(const FieldArgs& a) {
   }
   if (ends.size() < 2) throw InputError(a.model, "need two instances to interpolate (--pair A,B)");
   std::vector<cv::Mat> steps;
-  nets::TrainingProgressBar blendBar("interpolation", 6, std::cerr);
+  TrainingProgressBar blendBar("interpolation", 6, std::cerr);
   blendBar.update(0);
   for (int k = 0; k <= 5; ++k) {
     float tk = k / 5.f;
     nets::FieldCode code = nets::interpolateCodes(nets::instanceFieldCode(model, ends[0]), nets::instanceFieldCode(model, ends[1]), tk);
     char label[32];
     std::snprintf(label, sizeof label, "t = %.1f", tk);
-    steps.push_back(labelled(nets::snapshotMesh(nets::extractFieldMesh(model, code, mo, device), size, fieldColor), label));
+    steps.push_back(labelled(snapshotMesh(nets::extractFieldMesh(model, code, mo, device), size, fieldColor), label));
     blendBar.update(k + 1);
   }
   blendBar.finish();
@@ -401,7 +399,7 @@ void runThinParts(const FieldArgs& a, ThinPartsArgs& t) {
   std::vector<nets::ThinPartsInstance> instances;
   for (const std::string& dir : a.dataDirs)
     for (auto& i : nets::loadThinPartsInstances(dir, a.split, a.maxPerCategory)) instances.push_back(std::move(i));
-  nets::TrainingProgressBar bar("thin parts (fit, mesh, measure)", static_cast<int>(instances.size()), std::cerr);
+  TrainingProgressBar bar("thin parts (fit, mesh, measure)", static_cast<int>(instances.size()), std::cerr);
   bar.update(0);
   o.progress = [&](int done, int) { bar.update(done); };
   const auto t0 = std::chrono::steady_clock::now();

@@ -1,16 +1,10 @@
-// `dtf`: the command line. Subcommands register themselves (command.h); errors from bad input are
-// caught here once, printed with the file they concern, and turned into exit status 1.
+// `dtf`: the command line. Subcommands register themselves (command.h; they are the library
+// dtf_cli, which tests link too); errors from bad input are caught here once, printed with the
+// file they concern, and turned into exit status 1.
 #include <iostream>
 
 #include "app/cli/command.h"
 #include "core/common/error.h"
-
-namespace dtf::cli {
-std::vector<CommandRegistrar>& commandRegistry() {
-  static std::vector<CommandRegistrar> registry;
-  return registry;
-}
-}  // namespace dtf::cli
 
 int main(int argc, char** argv) {
   CLI::App app{"dtf: category-level 6D pose estimation and shape reconstruction with a deformable template field"};

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "app/cli/command.h"
-#include "app/cli/shared_options.h"
 #include "app/cli/shapes_sheet.h"
-#include "render/png_file.h"
+#include "app/cli/shared_options.h"
+#include "core/io/image_file.h"
 
 namespace dtf::cli {
 namespace {
@@ -27,7 +27,7 @@ void registerShapes(CLI::App& app) {
   sheet->add_option("--cell", a->cellPx, "pixels per picture")->check(CLI::Range(64, 1024))->capture_default_str();
   sheet->callback([a] {
     requireOutputFolder(a->out, "--out");
-    render::writePng(a->out, renderShapeSheet(a->perCategory, a->seed, a->cellPx));
+    writePngAtomically(a->out, renderShapeSheet(a->perCategory, a->seed, a->cellPx));
     std::cout << "wrote " << a->out << "\n";
   });
 }

@@ -1,65 +1,25 @@
-// Options that several `dtf` subcommands share, each defined once here: the model folders (one
-// flag name per kind of model, defaulting to the shipped model found by shippedAssetPath), the
-// device and thread flags, flags renamed from older names, and the check that an output's folder
-// exists before any work is done.
+// Options that several `dtf` subcommands share: the model folder, device, thread and renamed
+// flags (defined in app/options/flags.h, which dtf-viewer uses too), and the check that an
+// output's folder exists before any work is done.
 #pragma once
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
 
+#include "app/options/flags.h"
 #include "core/common/error.h"
-#include "core/common/shipped_assets.h"
 
 namespace dtf::cli {
 
-// A model folder option `flag` (e.g. "--detector") defaulting to the shipped ASSETS/`shipped`
-// (e.g. "detector") unless `folder` already holds a default; `what` starts the help.
-inline CLI::Option* addModelFolderOption(CLI::App* cmd, const std::string& flag, std::string& folder,
-                                         const std::string& shipped, const std::string& what) {
-  if (folder.empty()) folder = shippedAssetPath(shipped);
-  return cmd->add_option(flag, folder, what + " (default: the shipped one)")->capture_default_str();
-}
-
-inline CLI::Option* addDetectorOption(CLI::App* cmd, std::string& folder, const std::string& helpPrefix = "") {
-  return addModelFolderOption(cmd, "--detector", folder, "detector", helpPrefix + "detector model folder");
-}
-
-inline CLI::Option* addFieldOption(CLI::App* cmd, std::string& folder, const std::string& helpPrefix = "") {
-  return addModelFolderOption(cmd, "--field", folder, "field/model",
-                              helpPrefix + "field model folder (manifest.json, field.pt)");
-}
-
-inline CLI::Option* addPoseOption(CLI::App* cmd, std::string& folder, const std::string& helpPrefix = "") {
-  return addModelFolderOption(cmd, "--pose", folder, "pose", helpPrefix + "pose model folder");
-}
-
-inline CLI::Option* addClassifierOption(CLI::App* cmd, std::string& folder, const std::string& helpPrefix = "") {
-  return addModelFolderOption(cmd, "--classifier", folder, "classifier", helpPrefix + "point classifier folder");
-}
-
-// --device, with one wording everywhere (parsed by nets::parseDevice).
-inline CLI::Option* addDeviceOption(CLI::App* cmd, std::string& device) {
-  return cmd->add_option("--device", device, "cpu or cuda[:N]")->capture_default_str();
-}
-
-// --threads, torch's intra-op threads (nets::configureTorchThreads).
-inline CLI::Option* addThreadsOption(CLI::App* cmd, int& threads) {
-  return cmd->add_option("--threads", threads, "torch threads (0: OMP_NUM_THREADS when set, else all cores)")
-      ->capture_default_str();
-}
-
-// A flag's old name, hidden from --help: given, it fails at parsing with "OLD was renamed to NEW"
-// instead of being taken for something else or ignored.
-inline void addRenamedOption(CLI::App* cmd, const std::string& oldName, const std::string& newName) {
-  cmd->add_option_function<std::string>(
-         oldName,
-         [oldName, newName](const std::string&) {
-           throw CLI::ValidationError(oldName + " was renamed to " + newName + " (see --help)",
-                                      CLI::ExitCodes::ValidationError);
-         },
-         "")
-      ->group("");
-}
+// The flags dtf-viewer shares too live in app/options/flags.h; `dtf`'s commands name them from here.
+using options::addClassifierOption;
+using options::addDetectorOption;
+using options::addDeviceOption;
+using options::addFieldOption;
+using options::addModelFolderOption;
+using options::addPoseOption;
+using options::addRenamedOption;
+using options::addThreadsOption;
 
 // Checked before the work that produces it: the folder `file` goes in must exist (writes do not
 // create folders), so a typo costs no run. `flag` names the option in the error.

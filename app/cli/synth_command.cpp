@@ -6,20 +6,20 @@
 // each scene folder (colour, depth, mask, NOCS map).
 #include <chrono>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include "app/cli/command.h"
-#include "core/common/number_format.h"
 #include "app/cli/shared_options.h"
-#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/number_format.h"
 #include "core/data/instance_set.h"
 #include "core/data/scene_contact_sheet.h"
+#include "core/data/scene_synthesizer.h"
+#include "core/io/image_file.h"
 #include "core/io/nocs_frame_reader.h"
-#include "core/nets/training_progress_bar.h"
+#include "core/training/progress_bar.h"
 #include "render/gl_context.h"
-#include "render/scene_synthesizer.h"
+#include "render/scene_renderer.h"
 
 namespace dtf::cli {
 namespace {
@@ -65,10 +65,10 @@ void runSynth(const SynthArgs& a) {
   const Split instanceSplit = *split == Split::Test ? Split::Test : Split::Train;
 
   std::cout << "instances (" << splitName(instanceSplit) << ", " << a.perCategory << " per category)\n";
-  nets::TrainingProgressBar instanceBar("instances", a.perCategory * kNumCategories, std::cerr);
+  TrainingProgressBar instanceBar("instances", a.perCategory * kNumCategories, std::cerr);
   InstanceSetOptions instanceOptions;
   // 0: every core for the instances, which run alone, and cores - 1 for the frames' workers
-  // (render::SceneSynthOptions), which run beside the renderer's thread.
+  // (SceneSynthOptions), which run beside the renderer's thread.
   instanceOptions.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   instanceOptions.mesh.resolution = a.meshResolution;
   instanceOptions.samples.volumeSamples = a.sdfVolumeSamples;
@@ -83,7 +83,7 @@ void runSynth(const SynthArgs& a) {
   for (const auto& id : ids) instances.push_back(generateInstance(id, mesh));
 
   auto context = render::createOffscreenContext();
-  render::SceneSynthOptions o;
+  SceneSynthOptions o;
   o.sceneDir = a.scenesDir.empty() ? std::filesystem::path(a.out) / "scenes" / a.split : std::filesystem::path(a.scenesDir);
   o.split = a.split;
   o.scenes = a.scenes;
@@ -93,9 +93,9 @@ void runSynth(const SynthArgs& a) {
   o.workerThreads = a.threads;
   std::cout << "scenes: " << a.scenes << " x " << a.views << " views, style " << a.style << ", "
             << context->description() << "\n";
-  nets::TrainingProgressBar bar("frames", a.scenes * a.views, std::cerr);
+  TrainingProgressBar bar("frames", a.scenes * a.views, std::cerr);
   const auto start = std::chrono::steady_clock::now();
-  const render::SceneSynthStats stats = render::synthesizeScenes(instances, o, [&](int done, int) {
+  const SceneSynthStats stats = synthesizeScenes(instances, o, render::openGlSceneRenderers(), [&](int done, int) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bar.update(done, rounded(s > 0 ? done / s : 0.0) + " frames/s");
   });
@@ -135,9 +135,7 @@ void runSheet(const SheetArgs& a) {
       rows.push_back({prefixes[i], name + " " + std::filesystem::path(prefixes[i]).filename().string()});
   }
   const cv::Mat sheet = frameContactSheet(rows, a.tileWidth);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", sheet, png);
-  writeBytesAtomically(a.out, std::string(png.begin(), png.end()));
+  writePngAtomically(a.out, sheet);
   std::cout << "wrote " << a.out << " (" << rows.size() << " frames)\n";
 }
 

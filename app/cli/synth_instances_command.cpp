@@ -8,7 +8,7 @@
 #include "app/cli/command.h"
 #include "core/common/error.h"
 #include "core/data/instance_set.h"
-#include "core/nets/training_progress_bar.h"
+#include "core/training/progress_bar.h"
 
 namespace dtf::cli {
 namespace {
@@ -24,7 +24,7 @@ void runSynthInstances(const SynthInstancesArgs& a) {
   if (!split) throw InputError("--split", "must be train, val or test, got '" + a.split + "'");
   InstanceSetOptions options;
   options.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  nets::TrainingProgressBar bar("instances", a.perCategory * kNumCategories, std::cerr);
+  TrainingProgressBar bar("instances", a.perCategory * kNumCategories, std::cerr);
   auto ids = writeInstanceSet(a.out, *split, InstanceCounts::same(a.perCategory), a.seed, options,
                               [&](int done, int, const std::string& name) { bar.update(done, name); });
   bar.finish();

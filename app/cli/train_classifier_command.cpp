@@ -1,6 +1,6 @@
 // `dtf train classifier --data DIR --config FILE --out DIR [--split train] [--validation DIR
 // [--validation-split test]] [--steps N] [--device cpu] [--threads N] [--resume]`: trains the
-// point classifier (core/nets/point_classifier_network.h) on the objects of DIR/scenes/<split>,
+// point classifier (nets/classifier/network.h) on the objects of DIR/scenes/<split>,
 // back-projected through their ground-truth masks, and scores it on the validation scenes.
 #include <algorithm>
 #include <iomanip>
@@ -11,10 +11,10 @@
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/category.h"
-#include "core/nets/point_classifier_trainer.h"
-#include "core/nets/pose_training_data.h"
-#include "core/nets/training_interrupt.h"
-#include "core/nets/torch_runtime.h"
+#include "core/samples/pose_samples.h"
+#include "core/training/interrupt.h"
+#include "nets/classifier/trainer.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::cli {
 namespace {
@@ -44,17 +44,17 @@ void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
   nets::PointClassifierConfig config = nets::readPointClassifierConfig(a.config);
   if (a.steps > 0) config.training.steps = a.steps;
   const int minPoints = static_cast<int>(config.training.minPoints);
-  nets::SceneSampleStats stats;
-  auto train = nets::loadSceneSamples(a.data, a.split, minPoints, 2048, &stats, config.distractorClass);
-  auto distractors = [](const std::vector<nets::PoseTrainingSample>& samples) {
+  SceneSampleStats stats;
+  auto train = loadSceneSamples(a.data, a.split, minPoints, 2048, &stats, config.distractorClass);
+  auto distractors = [](const std::vector<PoseTrainingSample>& samples) {
     return std::count_if(samples.begin(), samples.end(), [](const auto& s) { return s.category == Category::Distractor; });
   };
   std::cout << "training clouds: " << train.size() << " (" << distractors(train) << " distractors) of " << stats.frames << " frames (" << stats.skippedFewPoints
             << " with fewer than " << minPoints << " points skipped); " << torch::get_num_threads() << " thread(s), device "
             << a.device << "\n";
-  std::vector<nets::PoseTrainingSample> validation;
+  std::vector<PoseTrainingSample> validation;
   if (!a.validation.empty()) {
-    validation = nets::loadSceneSamples(a.validation, a.validationSplit, minPoints, 2048, nullptr, config.distractorClass);
+    validation = loadSceneSamples(a.validation, a.validationSplit, minPoints, 2048, nullptr, config.distractorClass);
     std::cout << "validation clouds: " << validation.size() << " (" << distractors(validation) << " distractors) of "
               << a.validation << "\n";
   }
@@ -62,7 +62,7 @@ void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
                             {"validation_split", a.validationSplit}, {"device", a.device}, {"config_file", a.config}};
   nets::PointClassifierTrainingResult r;
   {
-    nets::TrainingInterruptScope interrupts;
+    TrainingInterruptScope interrupts;
     r = nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cerr, provenance);
   }
   if (r.interrupted)

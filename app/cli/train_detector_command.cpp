@@ -9,16 +9,14 @@
 #include <sstream>
 
 #include "app/cli/command.h"
-#include "core/common/number_format.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/atomic_file.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/detector_trainer.h"
-#include "core/nets/torch_runtime.h"
-#include "core/nets/training_interrupt.h"
-#include "core/nets/training_loss_plot.h"
-#include "core/nets/training_progress_bar.h"
+#include "core/common/number_format.h"
+#include "core/training/interrupt.h"
+#include "nets/detector/model.h"
+#include "nets/detector/trainer.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::cli {
 namespace {
@@ -50,6 +48,9 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
   if (!a.field.empty() && withCode == 0)
     std::cout << "warning: no object's model name is in " << a.field << "/manifest.json: the code loss is off\n";
 
+  // The initial weights come from the config's seed, as the other trainers' do: the same command
+  // trains the same detector.
+  torch::manual_seed(static_cast<uint64_t>(config.seed));
   nets::DetectorModel model(config, device);
   if (!a.init.empty()) {
     // The weights must fit this config's network: the loader names the file and the tensor if not.
@@ -64,28 +65,19 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
 
   std::filesystem::path out(a.out);
   std::filesystem::create_directories(out);
-  nets::TrainingProgressBar bar("detector", config.steps, std::cerr);
   nets::DetectorTrainingOptions options;
   options.device = device;
   options.checkpointDir = out;
   options.resume = a.resume;
-  options.onStep = [&](int step, int, const nets::DetectorLogRow& r) {
-    std::ostringstream s;
-    s << std::setprecision(4) << "loss " << r.total << " (k " << r.heatmap << " v " << r.code << " seg " << r.seg
-      << ") " << std::setprecision(3) << r.imagesPerSecond << " img/s";
-    bar.update(step, s.str());
-  };
+  options.progress = &std::cerr;
   nets::DetectorTrainingReport report;
   {
-    nets::TrainingInterruptScope interrupts;
+    TrainingInterruptScope interrupts;
     report = nets::trainDetector(model.net, frames, config, options);
   }
-  if (report.interrupted) {
-    bar.endLine();
+  if (report.interrupted)
     exitInterruptedTraining(command, "step " + std::to_string(report.stoppedAt) + " of " + std::to_string(config.steps),
                             out.string());
-  }
-  bar.finish();
   if (report.resumedFrom) std::cout << "resumed from step " << report.resumedFrom << "\n";
 
   model.save(out);

@@ -5,15 +5,14 @@
 #include <sstream>
 
 #include "app/cli/command.h"
-#include "core/common/number_format.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_trainer.h"
-#include "core/nets/torch_runtime.h"
-#include "core/nets/training_interrupt.h"
-#include "core/nets/training_loss_plot.h"
-#include "core/nets/training_progress_bar.h"
+#include "core/common/number_format.h"
+#include "core/training/interrupt.h"
+#include "core/training/loss_plot.h"
+#include "nets/field/model_io.h"
+#include "nets/field/trainer.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::cli {
 namespace {
@@ -30,33 +29,20 @@ void runTrainField(const TrainFieldArgs& a, const CLI::App& command) {
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   nets::FieldConfig config = nets::loadFieldConfig(a.config);
-  auto shapes = nets::loadFieldShapes(a.data, a.split, a.maxPerCategory);
+  auto shapes = loadFieldShapes(a.data, a.split, a.maxPerCategory);
   std::cout << "training the field on " << shapes.size() << " instances of " << a.data << " (" << a.split << "), "
             << torch::get_num_threads() << " thread(s), device " << a.device << "\n";
   nets::FieldModel model = nets::makeFieldModel(config, shapes);
-  std::unique_ptr<nets::TrainingProgressBar> bar;
-  int barStage = 0;
   nets::FieldTrainingOptions options;
   options.device = device;
   options.checkpointDir = a.out;
   options.resume = a.resume;
-  options.onStep = [&](const nets::TrainingStatus& s) {
-    if (s.stage != barStage) {
-      if (bar) bar->finish();
-      bar = std::make_unique<nets::TrainingProgressBar>("stage " + std::to_string(s.stage), s.steps, std::cerr);
-      barStage = s.stage;
-    }
-    std::ostringstream suffix;
-    suffix << "loss " << s.loss << " " << throughput(s.pointsPerSecond);
-    if (s.step == s.steps) bar->finish(suffix.str()), bar.reset(), barStage = -s.stage;
-    else bar->update(s.step, suffix.str());
-  };
+  options.progress = &std::cerr;
   nets::FieldTrainingReport report;
   {
-    nets::TrainingInterruptScope interrupts;
+    TrainingInterruptScope interrupts;
     report = nets::trainField(model, shapes, options);
   }
-  bar.reset();
   if (report.resumedStage) std::cout << "resumed from stage " << report.resumedStage << " step " << report.resumedStep << "\n";
   if (report.interrupted) {
     const int steps = report.stoppedStage == 1 ? config.stage1Steps : config.stage2Steps;

@@ -8,10 +8,10 @@
 #include "app/cli/command.h"
 #include "core/common/error.h"
 #include "core/common/text_file.h"
-#include "core/nets/detector_trainer.h"
-#include "core/nets/field_trainer.h"
-#include "core/nets/point_classifier_trainer.h"
-#include "core/nets/pose_trainer.h"
+#include "nets/classifier/trainer.h"
+#include "nets/detector/trainer.h"
+#include "nets/field/trainer.h"
+#include "nets/pose/trainer.h"
 
 namespace dtf::cli {
 namespace {

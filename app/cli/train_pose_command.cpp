@@ -8,17 +8,17 @@
 #include <memory>
 
 #include "app/cli/command.h"
-#include "core/common/number_format.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/error.h"
+#include "core/common/number_format.h"
 #include "core/io/intrinsics_file.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/pose_field_link.h"
-#include "core/nets/pose_trainer.h"
-#include "core/nets/pose_training_data.h"
-#include "core/nets/torch_runtime.h"
-#include "core/nets/training_interrupt.h"
+#include "core/samples/pose_samples.h"
+#include "core/training/interrupt.h"
+#include "nets/field/model_io.h"
+#include "nets/pose/field_link.h"
+#include "nets/pose/trainer.h"
+#include "nets/training/torch_runtime.h"
 #include "render/gl_context.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_renderer.h"
@@ -75,41 +75,41 @@ void runTrainPose(const TrainPoseArgs& a, const CLI::App& command) {
     std::cout << "note: no --field given: training without codes and without the shape-invariant loss\n";
   }
 
-  std::vector<nets::ViewInstance> instances;
+  std::vector<ViewInstance> instances;
   const bool haveScenes = std::filesystem::is_directory(std::filesystem::path(a.data) / "scenes" / a.split);
   if (haveScenes) {
-    nets::SceneSampleStats stats;
-    in.sceneSamples = nets::loadSceneSamples(a.data, a.split, static_cast<int>(in.config.training.minPoints), 2048, &stats);
+    SceneSampleStats stats;
+    in.sceneSamples = loadSceneSamples(a.data, a.split, static_cast<int>(in.config.training.minPoints), 2048, &stats);
     std::cout << "scenes: " << stats.frames << " frames, " << in.sceneSamples.size() << " objects ("
               << stats.skippedFewPoints << " with fewer than " << in.config.training.minPoints << " points skipped)\n";
-    instances = nets::loadViewInstances(a.data, a.split, in.sceneSamples);
+    instances = loadViewInstances(a.data, a.split, in.sceneSamples);
   } else {
     // No scenes of this split: the viewpoint-sampled clouds of its instances are the training set.
     if (!in.config.strategies.viewpointSampling || in.config.training.viewsPerInstance <= 0)
       throw InputError((std::filesystem::path(a.data) / "scenes" / a.split).string(),
                        "no scenes to train on, and viewpoint sampling is off in the config");
-    instances = nets::loadViewInstancesFromIndex(a.data, a.split);
+    instances = loadViewInstancesFromIndex(a.data, a.split);
     std::cout << "no scenes in " << a.data << ": training on viewpoint-sampled clouds of " << instances.size()
               << " instances\n";
   }
-  in.modelPoints = nets::sampleModelPoints(instances, static_cast<int>(in.config.training.modelPoints), 11);
+  in.modelPoints = sampleModelPoints(instances, static_cast<int>(in.config.training.modelPoints), 11);
   if (in.config.strategies.viewpointSampling && in.config.training.viewsPerInstance > 0) {
     ViewRenderer renderer;
     // The scenes' own camera, so the rendered clouds have their density and perspective.
     const std::filesystem::path k = findIntrinsicsFile(std::filesystem::path(a.data) / "scenes" / a.split);
     CameraIntrinsics camera = k.empty() ? CameraIntrinsics::camera25() : readIntrinsicsFile(k);
-    in.viewSamples = nets::sampleViewpoints(
+    in.viewSamples = sampleViewpoints(
         instances, static_cast<int>(in.config.training.viewsPerInstance),
         [&](const TriangleMesh& m, const Eigen::Matrix4d& T, const CameraIntrinsics& c) { return renderer(m, T, c); },
         camera, static_cast<int>(in.config.training.minPoints), in.config.training.seed);
     std::cout << "viewpoint sampling: " << in.viewSamples.size() << " partial clouds of " << instances.size()
               << " instances\n";
   }
-  in.meanSizes = nets::meanCategorySizes(haveScenes ? in.sceneSamples : in.viewSamples);
+  in.meanSizes = meanCategorySizes(haveScenes ? in.sceneSamples : in.viewSamples);
   in.provenance = {{"data", a.data}, {"split", a.split}, {"field", a.field}, {"device", a.device}, {"config_file", a.config}};
   nets::PoseTrainingResult r;
   {
-    nets::TrainingInterruptScope interrupts;
+    TrainingInterruptScope interrupts;
     r = nets::trainPoseNetwork(in, a.out, device, a.resume, std::cerr);
   }
   const std::string at = "step " + std::to_string(r.steps) + " of " + std::to_string(in.config.training.steps);

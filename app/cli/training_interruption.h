@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/nets/training_interrupt.h"
+#include "core/training/interrupt.h"
 
 namespace dtf::cli {
 
@@ -61,9 +61,9 @@ inline void printResumeHint(const CLI::App& command, const std::string& at, cons
 [[noreturn]] inline void exitInterruptedTraining(const CLI::App& command, const std::string& at,
                                                  const std::string& checkpoint) {
   std::cout << std::flush;
-  std::cerr << "dtf: interrupted (" << nets::trainingInterruptName() << ") at " << at << "; checkpoint in " << checkpoint
+  std::cerr << "dtf: interrupted (" << trainingInterruptName() << ") at " << at << "; checkpoint in " << checkpoint
             << "; resume with:\n  " << resumeCommandLine(command) << "\n";
-  throw CLI::RuntimeError(nets::interruptedExitStatus());
+  throw CLI::RuntimeError(interruptedExitStatus());
 }
 
 }  // namespace dtf::cli

@@ -5,12 +5,12 @@
 #include "app/viewer/frame_list.h"
 #include "core/common/error.h"
 #include "core/common/shipped_assets.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_weights_export.h"
-#include "core/nets/pipeline_estimator.h"
-#include "core/nets/point_classifier_io.h"
-#include "core/nets/pose_model_io.h"
-#include "core/nets/torch_runtime.h"
+#include "nets/classifier/model_io.h"
+#include "nets/field/model_io.h"
+#include "nets/pipeline/estimator.h"
+#include "nets/pipeline/settings.h"
+#include "nets/pose/model_io.h"
+#include "nets/training/torch_runtime.h"
 
 namespace dtf::viewer {
 
@@ -42,7 +42,14 @@ std::string missingModels(const ModelFolders& f) {
   return missing.empty() ? "" : "Detect needs trained models; missing:" + missing + ". See assets/*/COMMAND.md.";
 }
 
-DetectionJob::DetectionJob(ModelFolders folders) : folders_(std::move(folders)) {}
+DetectionJob::DetectionJob(ModelFolders folders, nets::PipelineSettings settings)
+    : folders_(std::move(folders)), settings_(std::move(settings)) {
+  settings_.detector = folders_.detector.string();
+  settings_.pose = folders_.pose.string();
+  settings_.field = folders_.field.string();
+  settings_.classifier = folders_.classifier.string();
+  if (folders_.classifier.empty()) settings_.pointClassifier = false;
+}
 
 DetectionJob::~DetectionJob() { wait(); }
 
@@ -93,18 +100,10 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
       progress_ = "running the pipeline";
     }
     const auto t1 = std::chrono::steady_clock::now();
-    nets::PipelineOptions options;
-    options.refineIterations = refineIterations;
-    options.pointCategory.classifier = models_->classifier;
-    options.categoryCheck.enabled = nets::categoryCheckEnabled("auto", refineIterations, options.pointCategory.classifier != nullptr);
-    if (options.categoryCheck.enabled && !categoryShapes_) categoryShapes_ = nets::categoryShapeSet(models_->field);
-    options.categoryCheck.shapes = categoryShapes_;
-    options.headingCheck.enabled = nets::headingCheckEnabled("auto", refineIterations);
-    options.headingCheck.localEnabled = nets::mugHeadingEnabled("auto", refineIterations);
-    // As `--detector-mirror auto`: the second detector pass only where refinement dwarfs it.
-    models_->detector.mirrorAverage = refineIterations > 0;
-    if (options.headingCheck.enabled || options.headingCheck.localEnabled)
-      options.headingCheck.weights = categoryShapes_ ? categoryShapes_->weights() : nets::plainFieldWeights(models_->field);
+    const nets::ResolvedPipelineSettings settings = settingsFor(refineIterations);
+    nets::PipelineOptions options = nets::pipelineOptions(settings, models_->field, models_->classifier, categoryShapes_);
+    if (options.categoryCheck.shapes) categoryShapes_ = options.categoryCheck.shapes;
+    nets::configureDetector(settings, models_->detector);
     // Boxes first: the viewer meshes the objects itself afterwards, one per frame, with the
     // libtorch-free evaluator (shape_actions.h), so the boxes are on screen without waiting.
     options.meshes = false;

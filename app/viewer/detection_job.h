@@ -14,6 +14,7 @@
 #include "app/viewer/frame_scene.h"
 #include "app/viewer/predicted_objects.h"
 #include "core/field/category_shape_set.h"
+#include "nets/pipeline/settings.h"
 
 namespace dtf::viewer {
 
@@ -42,13 +43,17 @@ struct DetectionOutcome {
 
 class DetectionJob {
  public:
-  explicit DetectionJob(ModelFolders folders);
+  // Runs with `settings` (their model folders replaced by `folders`; the point classifier off
+  // without a classifier folder), refinement as each start() asks.
+  explicit DetectionJob(ModelFolders folders, nets::PipelineSettings settings = {});
   ~DetectionJob();  // waits for a running job
   DetectionJob(const DetectionJob&) = delete;
   DetectionJob& operator=(const DetectionJob&) = delete;
 
   // Starts a run on `scene` unless one is running (returns false then).
   bool start(std::shared_ptr<const FrameScene> scene, long sceneVersion, int refineIterations);
+  // What a run with this many refinement iterations uses.
+  nets::ResolvedPipelineSettings settingsFor(int refineIterations) const { return settings_.resolve(refineIterations); }
   bool running() const { return running_; }
   std::string progress() const;  // what the worker is doing
   std::optional<DetectionOutcome> take();  // the finished run's outcome, once
@@ -59,6 +64,7 @@ class DetectionJob {
   void work(std::shared_ptr<const FrameScene> scene, long sceneVersion, int refineIterations);
 
   ModelFolders folders_;
+  nets::PipelineSettings settings_;
   std::unique_ptr<Models> models_;
   // The category check's shapes, built with the models and kept: each Detect reuses them.
   std::shared_ptr<const field::CategoryShapeSet> categoryShapes_;

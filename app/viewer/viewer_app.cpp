@@ -11,16 +11,16 @@
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shape_actions.h"
-#include "core/common/median.h"
-#include "core/common/number_format.h"
-#include "core/common/error.h"
-#include "core/io/frame_warnings.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/text_fit.h"
 #include "app/viewer/viewer_host.h"
+#include "core/common/error.h"
+#include "core/common/median.h"
+#include "core/common/number_format.h"
+#include "core/io/frame_warnings.h"
+#include "core/io/image_file.h"
 #include "render/gl_api.h"
 #include "render/pinhole_projection.h"
-#include "render/png_file.h"
 
 namespace dtf::viewer {
 
@@ -70,8 +70,8 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   if (!options_.assets.empty() && !std::filesystem::is_directory(options_.assets, ec))
     state_.error = options_.assets + ": --assets must be a folder holding detector/, pose/ and field/";
   ModelFolders folders = options_.assets.empty() ? findModelFolders() : modelFoldersIn(options_.assets);
-  // --detector and --pose are taken even when wrong, so that Detect reports it too instead of
-  // quietly using the default.
+  // --detector, --pose, --field and --classifier are taken even when wrong, so that Detect reports
+  // it too instead of quietly using the default.
   auto overrideFolder = [&](const std::string& chosen, std::filesystem::path& folder, const char* flag,
                             const char* kind, const char* weights) {
     if (chosen.empty()) return;
@@ -79,9 +79,13 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     if (!std::filesystem::exists(folder / weights, ec))
       state_.error = chosen + ": " + flag + " must be a " + kind + " model folder (no " + weights + " in it)";
   };
-  overrideFolder(options_.detector, folders.detector, "--detector", "detector", "detector.pt");
-  overrideFolder(options_.pose, folders.pose, "--pose", "pose", "pose_manifest.json");
-  detection_ = std::make_unique<DetectionJob>(folders);
+  const nets::PipelineSettings& pipeline = options_.pipeline;
+  overrideFolder(pipeline.detector, folders.detector, "--detector", "detector", "detector.pt");
+  overrideFolder(pipeline.pose, folders.pose, "--pose", "pose", "pose_manifest.json");
+  overrideFolder(pipeline.field, folders.field, "--field", "field", "manifest.json");
+  if (!pipeline.pointClassifier) folders.classifier.clear();
+  else overrideFolder(pipeline.classifier, folders.classifier, "--classifier", "point classifier", "classifier_manifest.json");
+  detection_ = std::make_unique<DetectionJob>(folders, pipeline);
   loadFieldWeights(state_, folders);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");
   if (!options_.framePrefix.empty()) {
@@ -94,12 +98,12 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
       state_.status = "No bundled demo (assets/demo) found: open a frame or a folder.";
   }
   if (options_.detect && state_.scene) {
-    detection_->start(state_.scene, state_.sceneVersion, options_.refine);
+    detection_->start(state_.scene, state_.sceneVersion, pipeline.refineIterations);
     finishDetection();
     // A scripted start (--detect) shows the finished scene: every mesh, not the first few.
     for (size_t k = 0; k < state_.predictions.size(); ++k) updateShapes(state_, 0.f);
   }
-  state_.refineIterations = options_.refine;
+  state_.refineIterations = pipeline.refineIterations;
   // --select K counts the detections after --detect (in score order, as the table lists them),
   // else the ground truth; a K that is not there is an error, not a silent "nothing selected".
   if (options_.select >= 0 && state_.scene && state_.error.empty()) {
@@ -264,7 +268,7 @@ void ViewerApp::saveScreenshot(ViewerHost& host) {
   const std::string path = state_.screenshotRequest;
   state_.screenshotRequest.clear();
   try {
-    render::writePng(path, host.renderer().readColor());
+    writePngAtomically(path, host.renderer().readColor());
     state_.status = "saved " + path;
   } catch (const std::exception& e) {
     state_.error = e.what();
@@ -370,7 +374,7 @@ int ViewerApp::run() {
     last = now;
   }
   if (!options_.screenshotPath.empty()) {
-    render::writePng(options_.screenshotPath, host->renderer().readColor());
+    writePngAtomically(options_.screenshotPath, host->renderer().readColor());
     std::cout << "dtf-viewer: wrote " << options_.screenshotPath << "\n";
   }
   return options_.headless && failedToOpen ? 1 : 0;

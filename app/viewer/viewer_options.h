@@ -1,7 +1,10 @@
-// What the command line asks of dtf-viewer (main.cpp parses it with CLI11).
+// What the command line asks of dtf-viewer (addViewerOptions registers it with CLI11; main.cpp parses).
 #pragma once
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include "nets/pipeline/settings.h"
 
 namespace dtf::viewer {
 
@@ -16,7 +19,6 @@ struct ViewerOptions {
   std::vector<std::string> panels;  // panels to show ("scene", "frame", "image", "objects", "help", "editor", "interp", "export"); empty: defaults
   std::string imageMode;        // "color" or "depth"
   bool detect = false;          // run Detect on the opened frame before the first frame is drawn
-  int refine = 0;               // refinement iterations for Detect
   std::string interp;           // "A,B[,T]": start an interpolation (interpolation.h's endpoint names)
   std::string edit;             // "object:K" or a category: open the code editor on it
   std::string view;             // "scene" or "shape"
@@ -24,9 +26,15 @@ struct ViewerOptions {
   float sliceZ = -1.f;          // >= -0.55: the interpolation shows the SDF slice at this z
   bool bench = false;           // print frame, re-mesh and Detect timings (median) and quit
   std::string assets;           // models from this assets folder (detector/, pose/, field/); empty: found like the demo
-  std::string detector;         // this detector model folder instead of the assets' detector/ (e.g. assets/detector_v5)
-  std::string pose;             // this pose model folder instead of the assets' pose/ (e.g. assets/pose_v3)
+  // What Detect runs with, as in `dtf detect` (app/options/pipeline_flags.h): refineIterations is
+  // the refine slider's start. A model folder given here replaces the assets' one (e.g.
+  // assets/detector_v5); empty ones are the assets'.
+  nets::PipelineSettings pipeline;
+  std::string size = "1280x800";  // --size as given; parseSize turns it into width, height
 };
+
+// The viewer's command line into `options`.
+void addViewerOptions(CLI::App& app, ViewerOptions& options);
 
 // "1280x800" -> width, height; throws std::invalid_argument otherwise.
 void parseSize(const std::string& text, int* width, int* height);

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/common/category.h"
-#include "core/data/scene_appearance.h"
 #include "core/data/random.h"
+#include "core/data/scene_appearance.h"
 #include "core/geometry/triangle_mesh.h"
 
 namespace dtf {

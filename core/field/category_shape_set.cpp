@@ -8,9 +8,8 @@
 
 namespace dtf::field {
 namespace {
-// Chosen on the validation split (session 9, 128 points per hypothesis): shortlists of 3 from 32
-// or 16 points gave the same table as scoring every shape on every point; 2 from 32 and 1 from 32
-// renamed a few objects differently. 16 points cost as much as 32 (the evaluator pads to 32).
+// The smallest screen that named objects as scoring every shape on every point did, on the
+// validation split (docs/HISTORY.md); fewer points cost no less (the evaluator pads to 32).
 constexpr size_t kScreenPoints = 32, kShortlist = 3;
 }  // namespace
 

@@ -1,5 +1,5 @@
 // The deformable template field's weights as plain matrices, read from the `.dtfw` file that
-// `dtf field export` writes (format: core/nets/field_weights_format.md). This is what lets the
+// `dtf field export` writes (format: nets/field/weights_format.md). This is what lets the
 // viewer and the mesh benchmark evaluate the field without libtorch (core/field/field_evaluator.h).
 #pragma once
 #include <Eigen/Core>

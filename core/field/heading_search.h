@@ -1,12 +1,10 @@
 // The heading of an object without an axis of symmetry (camera, laptop, mug), chosen by how well
 // its shape fits the observed points. The pose network finds the up axis of these objects well
-// and their heading (the turn about that axis) less well: on the clean test split (session 10,
-// 20 frames, shipped models) every mug's up axis was within 5 degrees, but its heading was off by
-// 13 to 117 degrees in 5 of 10 mugs, since the handle, which alone fixes it, is a handful of the
-// network's 512 points; cameras were off by up to 80. The field sees every observed point: the
-// shape turned to the right heading has them on its surface. (On noisy views a mug's handle is
+// and their heading (the turn about that axis) less well (docs/HISTORY.md), since a mug's handle,
+// which alone fixes it, is a handful of the network's 512 points. The field sees every observed
+// point: the shape turned to the right heading has them on its surface. (On noisy views a mug's handle is
 // too few points even for this: the pipeline searches cameras and laptops only, see
-// core/nets/pipeline_heading_check.h.)
+// nets/pipeline/heading_check.h.)
 //
 // The search turns the pose about its own up axis through the box centre, and at each heading
 // moves the shape (Gauss-Newton steps on the SDF, in the canonical frame) to where it best meets

@@ -1,4 +1,4 @@
-// Bad model files in the viewer (issue 9): a truncated detector, pose or field weights file, or
+// Bad model files in the viewer: a truncated detector, pose or field weights file, or
 // field.dtfw, must show an error that names the file and leave the viewer usable: the scene that
 // was open stays open, and another frame can still be opened afterwards.
 #include <gtest/gtest.h>
@@ -97,9 +97,9 @@ TEST(ViewerBadModel, ADetectorFolderWithoutWeightsIsAnErrorNamingIt) {
   ViewerOptions options;
   options.headless = true;
   options.noDemo = true;
-  options.detector = (kAssets / "pose").string();  // a model folder, but not a detector's
+  options.pipeline.detector = (kAssets / "pose").string();  // a model folder, but not a detector's
   ViewerApp app(options, false);
-  EXPECT_NE(app.state().error.find(options.detector), std::string::npos) << app.state().error;
+  EXPECT_NE(app.state().error.find(options.pipeline.detector), std::string::npos) << app.state().error;
   EXPECT_NE(app.state().error.find("--detector"), std::string::npos) << app.state().error;
 }
 
@@ -107,9 +107,9 @@ TEST(ViewerBadModel, APoseFolderWithoutAManifestIsAnErrorNamingIt) {
   ViewerOptions options;
   options.headless = true;
   options.noDemo = true;
-  options.pose = (kAssets / "detector").string();  // a model folder, but not a pose model's
+  options.pipeline.pose = (kAssets / "detector").string();  // a model folder, but not a pose model's
   ViewerApp app(options, false);
-  EXPECT_NE(app.state().error.find(options.pose), std::string::npos) << app.state().error;
+  EXPECT_NE(app.state().error.find(options.pipeline.pose), std::string::npos) << app.state().error;
   EXPECT_NE(app.state().error.find("--pose"), std::string::npos) << app.state().error;
 }
 
@@ -119,7 +119,7 @@ TEST(ViewerPoseOption, TheKeptV3PoseModelRunsDetect) {
   auto detectWith = [](const std::string& pose) {
     ViewerOptions options;
     options.headless = true;
-    options.pose = pose;
+    options.pipeline.pose = pose;
     options.framePrefix = (kAssets / "demo/clean/0000").string();
     options.detect = true;
     ViewerApp app(options, false);
@@ -140,7 +140,7 @@ TEST(ViewerPoseOption, TheKeptV3PoseModelRunsDetect) {
 TEST(ViewerDetectorOption, TheKeptV5DetectorRunsDetect) {
   ViewerOptions options;
   options.headless = true;
-  options.detector = (kAssets / "detector_v5").string();
+  options.pipeline.detector = (kAssets / "detector_v5").string();
   options.framePrefix = (kAssets / "demo/clean/0000").string();
   options.detect = true;
   ViewerApp app(options, false);

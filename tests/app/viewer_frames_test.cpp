@@ -1,4 +1,4 @@
-// The viewer's frame handling on a small synthesized data set (render's scene synthesizer, the
+// The viewer's frame handling on a small synthesized data set (the scene synthesizer, the
 // same writer `dtf synth` uses): resolving inputs, stepping, selection, bad input keeping the
 // scene, the 3D data of a frame, the recent-files settings, and a golden picture of a frame with
 // its ground-truth boxes.
@@ -16,8 +16,10 @@
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_host.h"
 #include "core/common/error.h"
+#include "core/data/scene_synthesizer.h"
 #include "core/io/mesh_file.h"
-#include "render/scene_synthesizer.h"
+#include "render/scene_renderer.h"
+#include "fixed_tmp_path.h"
 
 namespace dtf::viewer {
 namespace {
@@ -26,18 +28,19 @@ namespace fs = std::filesystem;
 // DIR/instances/test/*.ply and DIR/scenes/test/000{0,1,2}, made once per process (needs GL).
 const fs::path& dataSet() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / "dtf_viewer_test_data";  // fixed: its path shows in the golden picture
+    const fs::path d = test::fixedTmpPath("dtf_viewer_test_data");  // fixed: its path shows in the golden picture
+    if (d.empty()) return d;
     fs::create_directories(d / "instances" / "test");
     for (const ShapeInstance& s : render::test::sceneTestInstances())
       writeTriangleMesh(d / "instances" / "test" / (s.name + ".ply"), s.mesh);
-    render::SceneSynthOptions o;
+    SceneSynthOptions o;
     o.sceneDir = d / "scenes" / "test";
     o.split = "test";
     o.scenes = 3;
     o.seed = 7;
     o.workerThreads = 1;
     o.layout.minObjects = 2;
-    render::synthesizeScenes(render::test::sceneTestInstances(), o);
+    synthesizeScenes(render::test::sceneTestInstances(), o, render::openGlSceneRenderers());
     return d;
   }();
   return dir;
@@ -46,6 +49,7 @@ const fs::path& dataSet() {
 #define DTF_NEED_DATA()                                   \
   DTF_REQUIRE_GL();                                       \
   const fs::path root = dataSet();                        \
+  DTF_SKIP_UNLESS_FIXED_PATH(root, "dtf_viewer_test_data"); \
   const std::string first = (root / "scenes/test/0000").string()
 
 TEST(FrameList, ResolvesRootsFoldersAndPrefixes) {

@@ -11,6 +11,7 @@
 
 #include "../render/gl_test_context.h"
 #include "../render/golden_image.h"
+#include "fixed_tmp_path.h"
 #include "app/viewer/panel_layout.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shape_actions.h"
@@ -27,7 +28,8 @@ const fs::path kAssets = fs::path(DTF_SOURCE_DIR) / "assets";
 // The bundled demo's clean frames through a link at a fixed path: the path shows in the pictures.
 const std::string& demoFrame() {
   static const std::string frame = [] {
-    const fs::path link = fs::temp_directory_path() / "dtf_viewer_layout_demo";
+    const fs::path link = test::fixedTmpPath("dtf_viewer_layout_demo");
+    if (link.empty()) return std::string();
     std::error_code ec;
     fs::remove(link, ec);
     fs::create_directory_symlink(kAssets / "demo/clean", link);
@@ -35,6 +37,12 @@ const std::string& demoFrame() {
   }();
   return frame;
 }
+
+// The options a test on the demo frame starts from; skips when the fixed link is not ours.
+#define DTF_DEMO_VIEWER_OPTIONS(options) \
+  ViewerOptions options;                 \
+  options.framePrefix = demoFrame();     \
+  DTF_SKIP_UNLESS_FIXED_PATH(options.framePrefix, "dtf_viewer_layout_demo")
 
 struct Size {
   int width, height;
@@ -126,8 +134,7 @@ TEST(Detections, AreListedInScoreOrderWithNearZeroScoresFiltered) {
 }
 
 TEST(ViewerOptions, SelectBeyondTheObjectsIsAnErrorNamingTheCount) {
-  ViewerOptions options;
-  options.framePrefix = demoFrame();
+  DTF_DEMO_VIEWER_OPTIONS(options);
   options.select = 99;
   ViewerApp app(options);
   const std::string& error = app.state().error;
@@ -190,8 +197,7 @@ TEST_P(ViewerLayoutAtSize, PanelsFitWithoutOverlapAndLookRight) {
   const Size size = GetParam();
   auto host = makeHeadlessHost(size.width, size.height);
   SceneView scene;
-  ViewerOptions options;
-  options.framePrefix = demoFrame();
+  DTF_DEMO_VIEWER_OPTIONS(options);
   ViewerApp app(options);
   ASSERT_TRUE(app.state().error.empty()) << app.state().error;
   ASSERT_TRUE(app.state().field);
@@ -215,8 +221,7 @@ TEST(ViewerLayout, AllPanelsOpenAt800x600DoNotOverlap) {
   DTF_REQUIRE_GL();
   auto host = makeHeadlessHost(800, 600);
   SceneView scene;
-  ViewerOptions options;
-  options.framePrefix = demoFrame();
+  DTF_DEMO_VIEWER_OPTIONS(options);
   options.panels = {"scene", "frame", "image", "objects", "editor", "interp", "export"};
   ViewerApp app(options);
   ASSERT_TRUE(app.state().error.empty()) << app.state().error;
@@ -256,8 +261,7 @@ TEST(ViewerLayout, AnEmptyShapeViewSaysWhatToDo) {
   DTF_REQUIRE_GL();
   auto host = makeHeadlessHost(800, 600);
   SceneView scene;
-  ViewerOptions options;
-  options.framePrefix = demoFrame();
+  DTF_DEMO_VIEWER_OPTIONS(options);
   options.view = "shape";
   ViewerApp app(options);
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(app.frame(*host, scene, 1.f / 60.f));

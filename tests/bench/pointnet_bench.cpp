@@ -1,6 +1,6 @@
 // Benchmark (not a test): the shipped pose network's forward pass on B random clouds of 512
 // points, with each set abstraction run as its modules (1x1 Conv2d, BatchNorm2d, ReLU) and in
-// the folded inference form (core/nets/pointnet_folded_mlp.h), alternating so that both see the
+// the folded inference form (nets/pointnet/folded_mlp.h), alternating so that both see the
 // same machine. Prints the median of each and the largest difference of the outputs.
 // Usage: dtf_bench_pointnet [POSE_MODEL_DIR] [THREADS] [CLOUDS]   (defaults: assets/pose 2 20)
 #include <algorithm>
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/nets/pointnet_set_abstraction.h"
-#include "core/nets/pose_model_io.h"
-#include "core/nets/torch_runtime.h"
+#include "nets/pointnet/set_abstraction.h"
+#include "nets/pose/model_io.h"
+#include "nets/training/torch_runtime.h"
 
 namespace {
 using namespace dtf::nets;

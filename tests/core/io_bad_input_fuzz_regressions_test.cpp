@@ -46,7 +46,7 @@ TEST(IoBadInputFuzzRegressions, ObjCornersThatNameNoVertex) {
   EXPECT_EQ(readTriangleMesh(d / "relative.obj").triangles.size(), 1u);
 }
 
-// fuzz_mesh_obj (session 4, 60 s run): a coordinate beyond float range ("0666...6", 120 digits)
+// fuzz_mesh_obj (60 s run): a coordinate beyond float range ("0666...6", 120 digits)
 // makes OpenMesh's `stream >> float` fail and drop that vertex line, so the quad's corner 4
 // named a vertex it never made (assertion in the fuzz build, out-of-range write in Release).
 // Normal and texture-coordinate indices are checked the same way.
@@ -104,7 +104,7 @@ TEST(IoBadInputFuzzRegressions, ObjMaterialLibraryIsChecked) {
   EXPECT_EQ(readTriangleMesh(d / "none.obj").triangles.size(), 1u);
 }
 
-// fuzz_mesh_ply (60 s run, session 7): in an ASCII PLY a colour byte of "6e23" made OpenMesh's
+// fuzz_mesh_ply (60 s run): in an ASCII PLY a colour byte of "6e23" made OpenMesh's
 // reader fail mid-vertex and read a face's list length from the broken stream, allocating
 // gigabytes. Every ASCII value is now checked against its declared type, token by token.
 TEST(IoBadInputFuzzRegressions, AsciiPlyValuesMustFitTheirTypes) {

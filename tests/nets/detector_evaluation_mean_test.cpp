@@ -2,7 +2,7 @@
 // split has AP null and stays out of the mean AP.
 #include <gtest/gtest.h>
 
-#include "core/nets/detector_evaluation.h"
+#include "nets/detector/evaluation.h"
 
 namespace dtf::nets {
 namespace {

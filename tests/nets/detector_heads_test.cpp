@@ -5,13 +5,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/error.h"
-#include "core/nets/detector_losses.h"
-#include "core/nets/detector_mask_assignment.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/detector_peaks.h"
-#include "core/nets/torch_runtime.h"
+#include "core/detection/mask_assignment.h"
+#include "nets/detector/losses.h"
+#include "nets/detector/model.h"
+#include "nets/detector/peaks.h"
+#include "nets/training/torch_runtime.h"
 #include "detector_toy_frames.h"
 
+using namespace dtf;
 using namespace dtf::nets;
 
 namespace {

@@ -6,10 +6,11 @@
 #include <algorithm>
 #include <opencv2/core.hpp>
 
-#include "core/nets/detector_model.h"
-#include "core/nets/torch_runtime.h"
+#include "nets/detector/model.h"
+#include "nets/training/torch_runtime.h"
 #include "detector_toy_frames.h"
 
+using namespace dtf;
 using namespace dtf::nets;
 
 namespace {

@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "core/nets/detector_config.h"
-#include "core/nets/detector_dataset.h"
+#include "nets/detector/config.h"
+#include "nets/detector/dataset.h"
 
 namespace dtf::nets::toy {
 

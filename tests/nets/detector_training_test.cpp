@@ -7,12 +7,13 @@
 
 #include "core/common/error.h"
 
-#include "core/nets/detector_losses.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/detector_trainer.h"
-#include "core/nets/torch_runtime.h"
+#include "nets/detector/losses.h"
+#include "nets/detector/model.h"
+#include "nets/detector/trainer.h"
+#include "nets/training/torch_runtime.h"
 #include "detector_toy_frames.h"
 
+using namespace dtf;
 using namespace dtf::nets;
 using dtf::nets::toy::tinyDetectorConfig;
 using dtf::nets::toy::toyFrame;

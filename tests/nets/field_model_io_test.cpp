@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "core/common/error.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_trainer.h"
+#include "nets/field/model_io.h"
+#include "nets/field/trainer.h"
 #include "field_test_shapes.h"
 
 namespace dtf::nets {

@@ -11,10 +11,10 @@
 #include "core/field/field_evaluator.h"
 #include "core/field/field_mesh.h"
 #include "core/field/field_weights.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
-#include "core/nets/field_trainer.h"
-#include "core/nets/field_weights_export.h"
+#include "nets/field/model_io.h"
+#include "nets/field/query.h"
+#include "nets/field/trainer.h"
+#include "nets/field/weights_export.h"
 #include "field_test_shapes.h"
 
 namespace dtf::nets {

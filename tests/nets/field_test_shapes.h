@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/nets/field_training_data.h"
+#include "core/samples/field_shapes.h"
 
 namespace dtf::nets::test {
 

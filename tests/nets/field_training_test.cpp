@@ -6,11 +6,11 @@
 #include <map>
 
 #include "core/geometry/chamfer_distance.h"
-#include "core/nets/field_code_inference.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
-#include "core/nets/field_trainer.h"
-#include "core/nets/torch_runtime.h"
+#include "nets/field/code_inference.h"
+#include "nets/field/model_io.h"
+#include "nets/field/query.h"
+#include "nets/field/trainer.h"
+#include "nets/training/torch_runtime.h"
 #include "field_test_shapes.h"
 
 namespace dtf::nets {

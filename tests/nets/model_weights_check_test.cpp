@@ -6,11 +6,11 @@
 #include <limits>
 
 #include "core/common/error.h"
-#include "core/nets/detector_config.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_trainer.h"
-#include "core/nets/pose_model_io.h"
+#include "nets/detector/config.h"
+#include "nets/detector/model.h"
+#include "nets/field/model_io.h"
+#include "nets/field/trainer.h"
+#include "nets/pose/model_io.h"
 #include "field_test_shapes.h"
 
 namespace fs = std::filesystem;

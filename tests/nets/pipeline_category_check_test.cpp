@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "core/common/error.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
-#include "core/nets/pipeline_category_check.h"
-#include "core/nets/pipeline_heading_check.h"
+#include "nets/field/model_io.h"
+#include "nets/field/query.h"
+#include "nets/pipeline/category_check.h"
+#include "nets/pipeline/heading_check.h"
 
 using namespace dtf;
 using namespace dtf::nets;
@@ -26,18 +26,6 @@ TEST(CategoryCheck, TriesTheDetectorsCategoryFirstThenThePlausibleOthers) {
   EXPECT_EQ(categoriesToTry(Category::Can, {}, o), std::vector<Category>{Category::Can});
   o.enabled = false;
   EXPECT_EQ(categoriesToTry(Category::Can, scores, o), std::vector<Category>{Category::Can});
-}
-
-TEST(CategoryCheck, AutoRunsItOnlyWithRefinementAndWithoutThePointClassifier) {
-  EXPECT_FALSE(categoryCheckEnabled("auto", 0, false));
-  EXPECT_TRUE(categoryCheckEnabled("auto", 2, false));
-  EXPECT_FALSE(categoryCheckEnabled("auto", 2, true));
-  EXPECT_TRUE(categoryCheckEnabled("on", 0, true));
-  EXPECT_FALSE(categoryCheckEnabled("off", 2, false));
-  EXPECT_THROW(categoryCheckEnabled("maybe", 0, false), InputError);
-  // The heading check's auto does not depend on the classifier.
-  EXPECT_TRUE(headingCheckEnabled("auto", 2));
-  EXPECT_FALSE(headingCheckEnabled("auto", 0));
 }
 
 TEST(CategoryCheck, SwitchesOnlyWhenAnotherCategoryFitsClearlyBetter) {

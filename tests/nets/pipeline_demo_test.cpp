@@ -8,10 +8,10 @@
 #include <filesystem>
 
 #include "core/io/nocs_frame_reader.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/pipeline_estimator.h"
-#include "core/nets/pose_model_io.h"
+#include "nets/detector/model.h"
+#include "nets/field/model_io.h"
+#include "nets/pipeline/estimator.h"
+#include "nets/pose/model_io.h"
 
 using namespace dtf;
 using namespace dtf::nets;

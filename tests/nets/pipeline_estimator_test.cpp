@@ -6,10 +6,12 @@
 #include <filesystem>
 
 #include "core/common/error.h"
+#include "core/detection/object_points.h"
 #include "core/eval/nocs_metrics.h"
-#include "core/nets/pipeline_estimator.h"
-#include "core/nets/pipeline_object_points.h"
-#include "core/nets/pose_config.h"
+#include "nets/pipeline/estimation_stages.h"
+#include "nets/pipeline/estimator.h"
+#include "nets/pipeline/evaluation.h"
+#include "nets/pose/config.h"
 
 using namespace dtf;
 using namespace dtf::nets;
@@ -132,4 +134,60 @@ TEST(PipelineEstimator, OutputPassesThroughTheMetrics) {
     EXPECT_GE(ap, 0.0);
     EXPECT_LE(ap, 100.0);
   }
+}
+
+TEST(PipelineTiming, TheFramesTotalIsEveryStageButTheMeshes) {
+  PipelineTiming t;
+  t.detectorMs = 1;
+  t.peaksMs = 2;
+  t.pointsMs = 4;
+  t.classifierMs = 8;
+  t.poseMs = 16;
+  t.categoryMs = 32;
+  t.headingMs = 64;
+  t.refineMs = 128;
+  t.codeMs = 256;
+  t.meshMs = 512;
+  EXPECT_EQ(t.totalMs(), 511.0);
+  PipelineTiming sum;
+  sum += t;
+  sum += t;
+  EXPECT_EQ(sum.totalMs(), 1022.0);
+  EXPECT_EQ(sum.meshMs, 1024.0);
+}
+
+TEST(PipelineTiming, TheEvaluationsFpsReadsTheFramesTotal) {
+  PipelineEvaluation ev;
+  ev.frames = 10;
+  ev.time.detectorMs = 1000;
+  ev.time.pointsMs = 500;
+  ev.time.headingMs = 500;
+  ev.time.meshMs = 1e6;
+  EXPECT_DOUBLE_EQ(ev.fps(), 5.0);
+  EXPECT_DOUBLE_EQ(ev.toJson()["ms_per_frame"]["total"].get<double>(), 200.0);
+}
+
+TEST(PipelineEstimator, TimesTheStagesThatRanAndNoOthers) {
+  TinyModels m;
+  RgbdFrame f = syntheticFrame();
+  PipelineOptions o;
+  o.refineIterations = 1;
+  o.refine.alignment.steps = 2;
+  o.meshes = true;
+  o.mesh.resolution = 16;
+  PipelineResult r = estimateObjects(m.pose, m.field, f, detectionsFromGroundTruth(f, m.field), o);
+  ASSERT_EQ(r.objects.size(), 1u);
+  const PipelineTiming& t = r.timing;
+  EXPECT_EQ(t.objects, 1);
+  EXPECT_GT(t.pointsMs, 0);
+  EXPECT_GT(t.poseMs, 0);
+  EXPECT_GT(t.refineMs, 0);
+  EXPECT_GT(t.meshMs, 0);
+  EXPECT_EQ(t.detectorMs + t.peaksMs + t.classifierMs + t.categoryMs + t.headingMs + t.codeMs, 0.0);
+  EXPECT_DOUBLE_EQ(t.totalMs(), t.pointsMs + t.poseMs + t.refineMs);
+
+  // Without objects the per-object stages take no time, as they did when they ran per object.
+  PipelineResult none = estimateObjects(m.pose, m.field, f, {}, o);
+  EXPECT_EQ(none.timing.objects, 0);
+  EXPECT_EQ(none.timing.refineMs + none.timing.meshMs, 0.0);
 }

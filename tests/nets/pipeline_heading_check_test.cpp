@@ -1,7 +1,6 @@
 // The pipeline's heading check on the shipped field: a camera seen at a wrongly turned pose is
 // turned back, a mug (not in the all-round search) and a bottle (symmetric) are left alone; the
-// local check turns a slightly wrong mug back and nothing else; the modes follow the category
-// check's rule.
+// local check turns a slightly wrong mug back and nothing else.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -10,10 +9,10 @@
 #include <filesystem>
 
 #include "core/common/error.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
-#include "core/nets/field_weights_export.h"
-#include "core/nets/pipeline_heading_check.h"
+#include "nets/field/model_io.h"
+#include "nets/field/query.h"
+#include "nets/field/weights_export.h"
+#include "nets/pipeline/heading_check.h"
 #include "shipped_field_surface.h"
 
 using namespace dtf;
@@ -36,17 +35,6 @@ double angleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return std::acos(std::clamp(((a.transpose() * b).trace() - 1) / 2, -1.0, 1.0)) * 180 / 3.14159265358979323846;
 }
 }  // namespace
-
-TEST(HeadingCheck, AutoRunsItOnlyWithRefinementAndOtherModesAreRejected) {
-  EXPECT_FALSE(headingCheckEnabled("auto", 0));
-  EXPECT_TRUE(headingCheckEnabled("auto", 1));
-  EXPECT_TRUE(headingCheckEnabled("on", 0));
-  EXPECT_FALSE(headingCheckEnabled("off", 3));
-  EXPECT_THROW(headingCheckEnabled("perhaps", 0), InputError);
-  EXPECT_FALSE(mugHeadingEnabled("auto", 0));
-  EXPECT_TRUE(mugHeadingEnabled("auto", 2));
-  EXPECT_THROW(mugHeadingEnabled("yes", 0), InputError);
-}
 
 TEST(HeadingCheckShippedField, TurnsACameraBackAndLeavesOtherCategories) {
   torch::set_num_threads(1);

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/eval/eval_file.h"
-#include "core/nets/detector_model.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/pipeline_evaluation.h"
-#include "core/nets/point_classifier_io.h"
-#include "core/nets/pose_model_io.h"
+#include "nets/classifier/model_io.h"
+#include "nets/detector/model.h"
+#include "nets/field/model_io.h"
+#include "nets/pipeline/evaluation.h"
+#include "nets/pose/model_io.h"
 
 using namespace dtf;
 using namespace dtf::nets;

@@ -7,15 +7,15 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/detection/object_points.h"
 #include "core/io/nocs_frame_reader.h"
-#include "core/nets/field_model_io.h"
-#include "core/nets/pipeline_estimator.h"
-#include "core/nets/pipeline_object_points.h"
-#include "core/nets/pipeline_point_category.h"
-#include "core/nets/point_classifier_augmentation.h"
-#include "core/nets/point_classifier_io.h"
-#include "core/nets/point_classifier_trainer.h"
-#include "core/nets/pose_model_io.h"
+#include "nets/classifier/augmentation.h"
+#include "nets/classifier/model_io.h"
+#include "nets/classifier/trainer.h"
+#include "nets/field/model_io.h"
+#include "nets/pipeline/estimator.h"
+#include "nets/pipeline/point_category.h"
+#include "nets/pose/model_io.h"
 #include "pose_test_objects.h"
 
 using namespace dtf;
@@ -251,8 +251,6 @@ TEST(PointClassifierModel, AFolderWithoutAModelIsAnErrorNamingTheFile) {
   EXPECT_THROW(loadPointClassifier(dir), InputError);
   std::ofstream(dir / "classifier_manifest.json") << R"({"format": "dtf-classifier-1", "config": {}})";
   EXPECT_THROW(loadPointClassifier(dir), InputError);  // no weights file
-  EXPECT_THROW(pointClassifierFor("maybe", dir.string()), InputError);
-  EXPECT_EQ(pointClassifierFor("off", dir.string()), nullptr);
 }
 
 TEST(PointCategoryRule, OverridesTheDetectorOnlyWhenSure) {

@@ -3,9 +3,10 @@
 
 #include <stdexcept>
 
-#include "core/nets/pointnet_folded_mlp.h"
-#include "core/nets/pointnet_set_abstraction.h"
+#include "nets/pointnet/folded_mlp.h"
+#include "nets/pointnet/set_abstraction.h"
 
+using namespace dtf;
 using namespace dtf::nets;
 
 namespace {

@@ -4,8 +4,9 @@
 #include <limits>
 #include <vector>
 
-#include "core/nets/pointnet_sampling.h"
+#include "nets/pointnet/sampling.h"
 
+using namespace dtf;
 using namespace dtf::nets;
 
 namespace {

@@ -7,9 +7,9 @@
 
 #include <filesystem>
 
-#include "core/nets/pose_config.h"
-#include "core/nets/pose_inference.h"
-#include "core/nets/pose_network.h"
+#include "nets/pose/config.h"
+#include "nets/pose/inference.h"
+#include "nets/pose/network.h"
 
 using namespace dtf;
 using namespace dtf::nets;

@@ -1,5 +1,5 @@
 // Inference-time behaviour of the pose regression: each object's random draws depend on its own
-// points only, and several subsets' estimates combine robustly (core/nets/pose_inference.h).
+// points only, and several subsets' estimates combine robustly (nets/pose/inference.h).
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/nets/pose_batch.h"
-#include "core/nets/pose_config.h"
-#include "core/nets/pose_inference.h"
-#include "core/nets/pose_network.h"
+#include "nets/pose/batch.h"
+#include "nets/pose/config.h"
+#include "nets/pose/inference.h"
+#include "nets/pose/network.h"
 
 using namespace dtf;
 using namespace dtf::nets;

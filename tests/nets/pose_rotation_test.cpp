@@ -1,8 +1,9 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "core/nets/pose_rotation.h"
+#include "nets/pose/rotation.h"
 
+using namespace dtf;
 using namespace dtf::nets;
 
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/nets/pose_training_sample.h"
+#include "core/samples/pose_sample.h"
 
 namespace dtf::test {
 
@@ -31,7 +31,7 @@ inline void boxSurface(const Eigen::Vector3d& extents, int count, std::mt19937& 
 }
 
 struct PoseToyData {
-  std::vector<nets::PoseTrainingSample> samples;
+  std::vector<PoseTrainingSample> samples;
   std::map<std::string, std::vector<Eigen::Vector3f>> modelPoints;
 };
 
@@ -46,7 +46,7 @@ inline PoseToyData makePoseToyData(int count, uint32_t seed) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < count; ++i) {
     const int k = i % 3;
-    nets::PoseTrainingSample s;
+    PoseTrainingSample s;
     s.category = cats[k];
     s.instance = shapes[k].first;
     s.pose.R = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();

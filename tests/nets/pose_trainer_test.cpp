@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "core/common/error.h"
-#include "core/nets/pose_config.h"
-#include "core/nets/pose_inference.h"
-#include "core/nets/pose_model_io.h"
-#include "core/nets/pose_trainer.h"
-#include "core/nets/pose_training_data.h"
+#include "core/samples/pose_samples.h"
+#include "nets/pose/config.h"
+#include "nets/pose/inference.h"
+#include "nets/pose/model_io.h"
+#include "nets/pose/trainer.h"
 #include "tests/nets/pose_test_objects.h"
 
 using namespace dtf;

@@ -1,6 +1,6 @@
 // The IR alignment step on the shipped field: points on a mug's surface, a start pose 1.5 cm off
 // and 15% too large. With the scale free the alignment shrinks the object towards its true size;
-// with it fixed (SdfAlignmentOptions::optimiseScale = false, the default since session 20) the
+// with it fixed (SdfAlignmentOptions::optimiseScale = false, the default) the
 // size stays exactly the start's while the translation still moves onto the points.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "core/nets/refine_sdf_alignment.h"
+#include "nets/pipeline/refine_sdf_alignment.h"
 #include "shipped_field_surface.h"
 
 using namespace dtf;

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
-#include "core/nets/field_model_io.h"
-#include "core/nets/field_query.h"
-#include "core/nets/pose_inference.h"
+#include "nets/field/model_io.h"
+#include "nets/field/query.h"
+#include "nets/pose/inference.h"
 
 namespace dtf::nets::test {
 

@@ -3,7 +3,7 @@
 #include <malloc.h>
 #include <torch/torch.h>
 
-#include "core/nets/torch_runtime.h"
+#include "nets/training/torch_runtime.h"
 
 TEST(TorchRuntime, ParsesDevicesAndRefusesNonsense) {
   EXPECT_TRUE(dtf::nets::parseDevice("cpu").is_cpu());

@@ -1,5 +1,5 @@
 // The loss curve's legend stays outside the plotted area, so it hides no part of any curve.
-#include "core/nets/training_loss_plot.h"
+#include "core/training/loss_plot.h"
 
 #include <gtest/gtest.h>
 

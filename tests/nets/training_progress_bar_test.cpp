@@ -1,4 +1,4 @@
-#include "core/nets/training_progress_bar.h"
+#include "core/training/progress_bar.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 namespace {
 
-using dtf::nets::TrainingProgressBar;
+using dtf::TrainingProgressBar;
 using namespace std::chrono_literals;
 
 // The text after the last "ETA " of what the bar drew last.

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <sstream>
 
-#include "core/nets/training_progress_bar.h"
+#include "core/training/progress_bar.h"
 
 namespace {
 
-using dtf::nets::TrainingProgressBar;
+using dtf::TrainingProgressBar;
 using namespace std::chrono_literals;
 
 TEST(TrainingProgressLines, ALineEveryFewSecondsWithAnEtaAndNoCarriageReturns) {

@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
-#include "render/png_file.h"
+#include "core/io/image_file.h"
 
 namespace dtf::render::test {
 
@@ -28,12 +28,12 @@ inline void expectMatchesGolden(const cv::Mat& image, const std::string& name, G
   const fs::path golden = fs::path(DTF_SOURCE_DIR) / "tests/render/golden" / (name + ".png");
   const fs::path outputDir = fs::path(DTF_BINARY_DIR) / "golden-output";
   fs::create_directories(outputDir);
-  writePng(outputDir / (name + ".png"), image);
+  writePngAtomically(outputDir / (name + ".png"), image);
   const bool update = std::getenv("DTF_UPDATE_GOLDEN") != nullptr;
 
   cv::Mat baseline = cv::imread(golden.string(), cv::IMREAD_COLOR);
   if (baseline.empty()) {
-    writePng(golden, image);
+    writePngAtomically(golden, image);
     ADD_FAILURE() << "no baseline " << golden << ": wrote the current picture there; look at it and commit it";
     return;
   }
@@ -46,8 +46,8 @@ inline void expectMatchesGolden(const cv::Mat& image, const std::string& name, G
   const double largeFraction = cv::countNonZero(perPixel > 16) / static_cast<double>(diff.total());
   const bool ok = mean <= tolerance.meanAbsDifference && largeFraction <= tolerance.largeDifferenceFraction;
   if (!ok) {
-    writePng(outputDir / (name + ".diff.png"), diff * 4);
-    if (update) writePng(golden, image);
+    writePngAtomically(outputDir / (name + ".diff.png"), diff * 4);
+    if (update) writePngAtomically(golden, image);
   }
   EXPECT_TRUE(ok) << name << ": mean |difference| " << mean << " (at most " << tolerance.meanAbsDifference
                   << "), pixels off by > 16: " << 100 * largeFraction << "% (at most "

@@ -10,10 +10,11 @@
 #include <iostream>
 #include <map>
 
+#include "core/data/scene_synthesizer.h"
 #include "core/geometry/similarity_ransac.h"
 #include "core/io/nocs_frame_reader.h"
 #include "gl_test_context.h"
-#include "render/scene_synthesizer.h"
+#include "render/scene_renderer.h"
 #include "scene_test_instances.h"
 
 namespace dtf::render {
@@ -48,7 +49,7 @@ const std::vector<std::string>& cleanFrames() {
     o.scenes = 3;
     o.views = 2;
     o.seed = 21;
-    synthesizeScenes(test::sceneTestInstances(), o);
+    synthesizeScenes(test::sceneTestInstances(), o, openGlSceneRenderers());
     return listNocsFrames(o.sceneDir);
   }();
   return frames;

@@ -1,13 +1,15 @@
-// The scene writer end to end: frames in the NOCS layout that the io reader accepts, the same
-// bytes for the same seed, and an empty layout that still gives a valid frame.
+// The scene writer end to end with the OpenGL renderer: frames in the NOCS layout that the io
+// reader accepts, the same bytes for the same seed, and an empty layout that still gives a valid
+// frame.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <iterator>
 
+#include "core/data/scene_synthesizer.h"
 #include "core/io/nocs_frame_reader.h"
 #include "gl_test_context.h"
-#include "render/scene_synthesizer.h"
+#include "render/scene_renderer.h"
 #include "scene_test_instances.h"
 
 namespace dtf::render {
@@ -35,7 +37,7 @@ TEST(SceneSynthesizer, WritesFramesTheReaderAccepts) {
     o.views = 2;
     o.seed = 5;
     o.style = style;
-    const SceneSynthStats stats = synthesizeScenes(test::sceneTestInstances(), o);
+    const SceneSynthStats stats = synthesizeScenes(test::sceneTestInstances(), o, openGlSceneRenderers());
     EXPECT_EQ(stats.frames, 4);
     const auto prefixes = listNocsFrames(o.sceneDir);
     ASSERT_EQ(prefixes.size(), 4u);
@@ -62,7 +64,7 @@ TEST(SceneSynthesizer, SameSeedGivesIdenticalBytes) {
     o.seed = 11;
     o.style = SensorStyle::Real;
     o.workerThreads = run + 1;  // the thread count must not matter
-    synthesizeScenes(test::sceneTestInstances(), o);
+    synthesizeScenes(test::sceneTestInstances(), o, openGlSceneRenderers());
     dirs.push_back(o.sceneDir);
   }
   int files = 0;
@@ -82,7 +84,7 @@ TEST(SceneSynthesizer, EmptyLayoutGivesAValidFrame) {
   o.scenes = 1;
   o.layout.minObjects = o.layout.maxObjects = 0;
   o.layout.minDistractors = o.layout.maxDistractors = 0;
-  synthesizeScenes(test::sceneTestInstances(), o);
+  synthesizeScenes(test::sceneTestInstances(), o, openGlSceneRenderers());
   const RgbdFrame f = readNocsFrame((o.sceneDir / "0000").string());
   EXPECT_TRUE(f.meta.empty());
   ASSERT_TRUE(f.gt.has_value());

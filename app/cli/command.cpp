@@ -1,0 +1,10 @@
+#include "app/cli/command.h"
+
+namespace dtf::cli {
+
+std::vector<CommandRegistrar>& commandRegistry() {
+  static std::vector<CommandRegistrar> registry;
+  return registry;
+}
+
+}  // namespace dtf::cli

@@ -1,0 +1,190 @@
+#include "nets/classifier/trainer.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/common/category.h"
+#include "core/common/error.h"
+#include "core/common/text_file.h"
+#include "core/samples/pose_sample.h"
+#include "core/training/learning_rate.h"
+#include "core/training/loss_plot.h"
+#include "nets/classifier/augmentation.h"
+#include "nets/classifier/model_io.h"
+#include "nets/pointnet/cloud_input.h"
+#include "nets/training/training_loop.h"
+
+namespace dtf::nets {
+
+namespace {
+const std::vector<std::string> kColumns = {"loss", "accuracy", "lr", "seconds"};
+
+void writeCurve(const std::filesystem::path& file, const std::vector<TrainingLogRow>& rows) {
+  std::vector<LossSeries> series(2);
+  series[0].name = "cross-entropy";
+  series[1].name = "batch error (1 - accuracy)";
+  for (const TrainingLogRow& r : rows) {
+    series[0].x.push_back(static_cast<double>(r.step)), series[0].y.push_back(r.cells[0]);
+    series[1].x.push_back(static_cast<double>(r.step)), series[1].y.push_back(1 - r.cells[1]);
+  }
+  writeLossCurvePng(file, series, "point classifier training");
+}
+
+// One spoiled cloud of `s`, with a random other sample as the neighbour that bleeds in.
+std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vector<PoseTrainingSample>& all,
+                                     const PointClassifierAugmentation& aug, std::mt19937& rng) {
+  std::uniform_int_distribution<size_t> pick(0, all.size() - 1);
+  return spoilLikeADetectorMask(s.points, all[pick(rng)].points, aug, rng);
+}
+}  // namespace
+
+void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png) {
+  requireRegularFile(logCsv, "training log");
+  writeCurve(png, readTrainingLog(logCsv, kColumns.size()));
+}
+
+const std::string& pointClassName(int i) {
+  return categoryName(i == static_cast<int>(kDistractorClass) ? Category::Distractor : kCategories[static_cast<size_t>(i)]);
+}
+
+int ClassifierScore::total() const {
+  int n = 0;
+  for (const auto& row : confusion)
+    for (int v : row) n += v;
+  return n;
+}
+
+double ClassifierScore::accuracy() const {
+  int right = 0;
+  for (int c = 0; c < classes; ++c) right += confusion[static_cast<size_t>(c)][static_cast<size_t>(c)];
+  return total() > 0 ? static_cast<double>(right) / total() : 0.0;
+}
+
+nlohmann::json ClassifierScore::toJson() const {
+  nlohmann::json rows;
+  for (int t = 0; t < classes; ++t) {
+    nlohmann::json row;
+    for (int p = 0; p < classes; ++p) row[pointClassName(p)] = confusion[t][p];
+    rows[pointClassName(t)] = row;
+  }
+  return {{"clouds", total()}, {"accuracy", accuracy()}, {"confusion_true_by_predicted", rows}};
+}
+
+ClassifierScore scoreClassifier(PointClassifier& net, const std::vector<PoseTrainingSample>& samples, uint32_t seed) {
+  ClassifierScore score;
+  score.classes = net->config().classes();
+  std::mt19937 rng(seed);
+  const size_t chunk = 64;
+  for (size_t begin = 0; begin < samples.size(); begin += chunk) {
+    std::vector<std::vector<Eigen::Vector3f>> clouds;
+    const size_t end = std::min(samples.size(), begin + chunk);
+    for (size_t i = begin; i < end; ++i) {
+      if (pointClassIndex(samples[i].category) >= score.classes) continue;
+      auto c = spoiled(samples[i], samples, net->config().augmentation, rng);
+      clouds.push_back(c.empty() ? samples[i].points : c);
+    }
+    auto probabilities = classifyPoints(net, clouds, seed + static_cast<uint32_t>(begin));
+    size_t next = 0;
+    for (size_t i = begin; i < end; ++i) {
+      const int truth = pointClassIndex(samples[i].category);
+      if (truth >= score.classes) continue;
+      const auto& p = probabilities[next++];
+      const int predicted = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+      score.confusion[static_cast<size_t>(truth)][static_cast<size_t>(predicted)] += 1;
+    }
+  }
+  return score;
+}
+
+PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
+                                                   const std::vector<PoseTrainingSample>& train,
+                                                   const std::vector<PoseTrainingSample>& validation,
+                                                   const std::filesystem::path& outDir, torch::Device device,
+                                                   bool resume, std::ostream& progress, const nlohmann::json& provenance,
+                                                   const std::function<void(int64_t)>& onStep) {
+  const PointClassifierTraining& opt = config.training;
+  const int classes = config.classes();
+  std::array<std::vector<size_t>, 7> byClass;
+  for (size_t i = 0; i < train.size(); ++i)
+    if (pointClassIndex(train[i].category) < classes && !train[i].points.empty())
+      byClass[static_cast<size_t>(pointClassIndex(train[i].category))].push_back(i);
+  for (int c = 0; c < classes; ++c)
+    if (byClass[static_cast<size_t>(c)].empty())
+      throw InputError(outDir.string(), "no training cloud of class " + pointClassName(c) + ": a balanced batch needs all " +
+                                            std::to_string(classes));
+  std::filesystem::create_directories(outDir);
+  torch::manual_seed(opt.seed);
+  PointClassifier net(config);
+  net->to(device);
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(opt.learningRate));
+
+  TrainingLoopSpec spec =
+      cosineScheduleSpec(opt, resume, directoryCheckpoint(*net, optimizer, outDir / "checkpoint", device));
+  spec.columns = kColumns;
+  spec.logFile = outDir / "log.csv";
+  // The window sums the loss, the clouds called right and the clouds seen.
+  spec.row = [](const std::vector<double>& sums, int count, double lr, double seconds, double) {
+    return std::vector<double>{sums[0] / count, sums[1] / sums[2], lr, seconds};
+  };
+  spec.progress = &progress;
+  spec.label = "classifier";
+  spec.progressSuffix = [](const TrainingLogRow& r) {
+    std::ostringstream suffix;
+    suffix.precision(3);
+    suffix << "loss " << r.cells[0] << " accuracy " << r.cells[1];
+    return suffix.str();
+  };
+  if (onStep) spec.onStep = [&onStep](const StepReport& s) { onStep(s.done); };
+  TrainingLoop loop(optimizer, std::move(spec));
+  net->train();
+  const TrainingLoopResult run = loop.run([&](const StepContext& context) {
+    std::mt19937 rng = seedStepGenerators(opt.seed, context.step);
+    std::uniform_int_distribution<int> pickCategory(0, classes - 1);
+    std::vector<torch::Tensor> clouds;
+    std::vector<int64_t> labels;
+    for (int64_t b = 0; b < opt.batch; ++b) {
+      const int c = pickCategory(rng);
+      const auto& pool = byClass[static_cast<size_t>(c)];
+      const PoseTrainingSample& s = train[pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)]];
+      auto cloud = spoiled(s, train, config.augmentation, rng);
+      clouds.push_back(resamplePoints(cloud.empty() ? s.points : cloud, config.points, rng));
+      labels.push_back(c);
+    }
+    torch::Tensor target = torch::tensor(labels, torch::kLong).to(device);
+    torch::Tensor logits = net->forward(torch::cat(clouds).to(device));
+    torch::Tensor loss = torch::nn::functional::cross_entropy(logits, target);
+    return StepLoss{loss,
+                    {{"cross-entropy", loss}},
+                    {loss.item<double>(), logits.argmax(1).eq(target).sum().item<double>(),
+                     static_cast<double>(opt.batch)}};
+  });
+  const auto& rows = run.rows;
+  if (run.stopped) {
+    PointClassifierTrainingResult stopped;
+    stopped.steps = run.steps;
+    stopped.seconds = run.seconds;
+    stopped.stopped = true;
+    stopped.interrupted = run.interrupted;
+    if (!rows.empty()) stopped.firstLoss = rows.front().cells[0], stopped.lastLoss = rows.back().cells[0];
+    return stopped;
+  }
+  net->eval();
+  PointClassifierTrainingResult result;
+  result.steps = opt.steps;
+  result.seconds = run.seconds;
+  if (!rows.empty()) result.firstLoss = rows.front().cells[0], result.lastLoss = rows.back().cells[0];
+  if (!validation.empty()) result.validation = scoreClassifier(net, validation, 99);
+  nlohmann::json training = provenance.is_object() ? provenance : nlohmann::json::object();
+  training["steps"] = opt.steps;
+  training["seconds"] = result.seconds;
+  training["train_clouds"] = train.size();
+  training["threads"] = torch::get_num_threads();
+  if (!validation.empty()) training["validation"] = result.validation.toJson();
+  savePointClassifier(net, outDir, training);
+  loop.saveCheckpoint();
+  if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);
+  return result;
+}
+
+}  // namespace dtf::nets

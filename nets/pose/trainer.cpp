@@ -1,0 +1,160 @@
+#include "nets/pose/trainer.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/common/error.h"
+#include "core/common/text_file.h"
+#include "core/training/divergence.h"
+#include "core/training/learning_rate.h"
+#include "core/training/loss_plot.h"
+#include "nets/field/model_io.h"
+#include "nets/pose/model_io.h"
+#include "nets/training/training_loop.h"
+
+namespace dtf::nets {
+
+namespace {
+const std::vector<std::string> kColumns = {"total", "pose", "t_r", "rotation", "translation", "size", "lr", "seconds"};
+
+void writeCurve(const std::filesystem::path& file, const std::vector<TrainingLogRow>& rows) {
+  std::vector<LossSeries> series(4);
+  series[0].name = "total";
+  series[1].name = "pose (Chamfer, m)";
+  series[2].name = "t-r (shape inv.)";
+  series[3].name = "rotation (L1 + raw)";
+  for (const TrainingLogRow& r : rows)
+    for (size_t i = 0; i < 4; ++i) {
+      series[i].x.push_back(static_cast<double>(r.step));
+      series[i].y.push_back(r.cells[i]);
+    }
+  writeLossCurvePng(file, series, "pose regression training loss");
+}
+
+}  // namespace
+
+void writePoseLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png) {
+  requireRegularFile(logCsv, "training log");
+  writeCurve(png, readTrainingLog(logCsv, kColumns.size()));
+}
+
+PoseLossTerms computePoseLosses(PoseNetwork& net, const PoseBatch& b, const PoseConfig& config,
+                                const PoseFieldLink* field) {
+  const PoseStrategies& s = config.strategies;
+  const bool codes = s.useCodes && field;
+  PoseOutput out = net->forward(b.points, b.category, codes ? b.g : torch::Tensor(), codes ? b.v : torch::Tensor());
+  torch::Tensor zero = torch::zeros({}, b.points.options());
+  PoseLossTerms L{zero, zero, zero, zero, zero, zero};
+  // Translation and size errors in units of the category's mean diagonal, so that every category
+  // weighs the same.
+  torch::Tensor diag = net->meanSizes().index_select(0, b.category).norm(2, 1).clamp_min(1e-3);
+  if (s.poseChamfer) L.pose = poseChamferLoss(b.modelPoints, b.R, b.t, b.size, out.R, out.t, out.size);
+  if (s.directLoss) {
+    L.rotation = rotationL1Loss(b.R, out.R, b.symmetric) + rawRotationLoss(b.R, out.nine, b.symmetric);
+    L.translation = ((out.t - b.t).abs().sum(1) / diag).mean();
+    L.size = ((out.size - b.size).abs().sum(1) / diag).mean();
+  }
+  if (s.shapeInvariant && field && b.g.defined()) {
+    torch::Tensor shift = net->projectRotationFeature(out.fr);
+    L.tr = shapeInvariantLoss(field->templateSdf, b.templatePoints, b.R, b.g, shift);
+  }
+  const PoseLossWeights& w = config.weights;
+  L.total = w.pose * L.pose + w.tr * L.tr + w.rotation * L.rotation + w.translation * L.translation + w.size * L.size;
+  return L;
+}
+
+PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::filesystem::path& outDir,
+                                    torch::Device device, bool resume, std::ostream& progress,
+                                    const std::function<void(int64_t)>& onStep) {
+  const PoseConfig& config = in.config;
+  const PoseTrainingOptions& opt = config.training;
+  if (in.sceneSamples.empty() && in.viewSamples.empty()) throw InputError(outDir.string(), "no training samples");
+  std::filesystem::create_directories(outDir);
+  torch::manual_seed(opt.seed);
+  PoseNetwork net(config, in.field ? in.field->templateCodeDim() : 0, in.field ? in.field->deformationCodeDim() : 0);
+  torch::Tensor sizes = torch::empty({6, 3});
+  for (int c = 0; c < 6; ++c)
+    for (int k = 0; k < 3; ++k) sizes[c][k] = static_cast<float>(in.meanSizes(c, k));
+  net->setMeanSizes(sizes);
+  net->to(device);
+  torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(opt.learningRate));
+
+  // Viewpoint-sampled clouds make up viewFraction of each batch when the strategy is on.
+  const bool views = config.strategies.viewpointSampling && !in.viewSamples.empty();
+  const bool scenes = !in.sceneSamples.empty();
+  const int64_t viewPerBatch = !scenes ? opt.batch : views ? std::llround(opt.batch * opt.viewFraction) : 0;
+  std::uniform_int_distribution<size_t> pickScene(0, scenes ? in.sceneSamples.size() - 1 : 0);
+  std::uniform_int_distribution<size_t> pickView(0, views ? in.viewSamples.size() - 1 : 0);
+
+  TrainingLoopSpec spec =
+      cosineScheduleSpec(opt, resume, directoryCheckpoint(*net, optimizer, outDir / "checkpoint", device));
+  spec.clipGradNorm = 5.0;
+  spec.columns = kColumns;
+  spec.logFile = outDir / "log.csv";
+  spec.progress = &progress;
+  spec.label = "pose";
+  spec.progressSuffix = [](const TrainingLogRow& r) {
+    std::ostringstream suffix;
+    suffix.precision(4);
+    suffix << "loss " << r.cells[0] << " pose " << r.cells[1] << " rot " << r.cells[3];
+    return suffix.str();
+  };
+  if (onStep) spec.onStep = [&onStep](const StepReport& s) { onStep(s.done); };
+  TrainingLoop loop(optimizer, std::move(spec));
+  net->train();
+  const TrainingLoopResult run = loop.run([&](const StepContext& context) {
+    std::mt19937 rng = seedStepGenerators(opt.seed, context.step);
+    std::vector<const PoseTrainingSample*> batch;
+    for (int64_t i = 0; i < opt.batch; ++i)
+      batch.push_back(i < viewPerBatch ? &in.viewSamples[pickView(rng)] : &in.sceneSamples[pickScene(rng)]);
+    PoseBatch b = makePoseBatch(batch, config.points, in.modelPoints, opt.modelPoints, in.field, rng, device);
+    PoseLossTerms L;
+    try {
+      L = computePoseLosses(net, b, config, in.field);
+    } catch (const c10::Error& e) {
+      // Diverged weights make the rotation head's SVD fail on non-finite values before any loss
+      // exists to be checked.
+      if (std::string(e.what_without_backtrace()).find("non-finite") == std::string::npos) throw;
+      throw TrainingDiverged(context.when + ": the rotation's SVD got non-finite values; " + context.hint());
+    }
+    return StepLoss{L.total,
+                    {{"pose (Chamfer)", L.pose},
+                     {"t-r", L.tr},
+                     {"rotation", L.rotation},
+                     {"translation", L.translation},
+                     {"size", L.size}},
+                    {L.total.item<double>(), L.pose.item<double>(), L.tr.item<double>(), L.rotation.item<double>(),
+                     L.translation.item<double>(), L.size.item<double>()}};
+  });
+  const auto& rows = run.rows;
+  if (run.stopped) {
+    PoseTrainingResult stopped;
+    stopped.steps = run.steps;
+    stopped.seconds = run.seconds;
+    stopped.stopped = true;
+    stopped.interrupted = run.interrupted;
+    if (!rows.empty()) stopped.firstLoss = rows.front().cells[0], stopped.lastLoss = rows.back().cells[0];
+    return stopped;
+  }
+  PoseTrainingResult result;
+  result.steps = opt.steps;
+  result.seconds = run.seconds;
+  if (!rows.empty()) {
+    result.firstLoss = rows.front().cells[0];
+    result.lastLoss = rows.back().cells[0];
+  }
+  nlohmann::json training = in.provenance;
+  training["steps"] = opt.steps;
+  training["seconds"] = result.seconds;
+  training["scene_samples"] = in.sceneSamples.size();
+  training["view_samples"] = views ? in.viewSamples.size() : 0;
+  training["threads"] = torch::get_num_threads();
+  net->eval();
+  savePoseModel(net, outDir, training);
+  loop.saveCheckpoint();
+  if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);
+  return result;
+}
+
+}  // namespace dtf::nets
