@@ -7,6 +7,8 @@ include(GoogleTest)
 # run and a user's run on one machine then never meet over a fixed name in /tmp.
 set(DTF_TEST_TMPDIR ${PROJECT_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${DTF_TEST_TMPDIR})
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/common/scratch_folder.cpp
+  PROPERTIES COMPILE_DEFINITIONS DTF_TEST_TMPDIR="${DTF_TEST_TMPDIR}")
 
 # dtf_add_test_suite(NAME FOLDER LIBS...): every tests/FOLDER/*.cpp into one executable.
 function(dtf_add_test_suite name folder)
@@ -19,10 +21,13 @@ function(dtf_add_test_suite name folder)
   target_compile_definitions(${name} PRIVATE
     DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DTF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     DTF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The scratch folder is set by the program itself (scratch_folder.cpp): gtest_discover_tests
+  # splits a PROPERTIES value at its semicolons, so ENVIRONMENT carries one variable only.
+  target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common/scratch_folder.cpp)
   gtest_discover_tests(${name} TEST_FILTER "-Long*" DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1;TMPDIR=${DTF_TEST_TMPDIR}")
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   gtest_discover_tests(${name} TEST_FILTER "Long*" TEST_PREFIX "long." DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS long ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1;TMPDIR=${DTF_TEST_TMPDIR}")
+    PROPERTIES LABELS long ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
 dtf_add_test_suite(dtf_core_tests core dtf_core)

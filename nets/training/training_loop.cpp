@@ -57,6 +57,10 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
   TrainingLoopResult result;
   double secondsBefore = 0;
   bool rowsFromCheckpoint = false;
+  // The groups' rates as built, before a checkpoint is loaded: what spec.learningRate scales. (An
+  // optimiser's saved state may carry the rate of its last step, already scaled.)
+  std::vector<double> baseLr;
+  for (auto& group : optimizer_.param_groups()) baseLr.push_back(group.options().get_lr());
   if (spec_.resume && spec_.checkpoint) {
     if (auto loaded = spec_.checkpoint->load()) {
       result.startStep = loaded->first.step;
@@ -70,9 +74,6 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
   }
   if (result.startStep > 0 && !rowsFromCheckpoint && !spec_.logFile.empty() && std::filesystem::exists(spec_.logFile))
     rows_ = readTrainingLog(spec_.logFile, spec_.columns.size(), result.startStep);
-  // The groups' rates as loaded (or as built): what spec.learningRate scales.
-  std::vector<double> baseLr;
-  for (auto& group : optimizer_.param_groups()) baseLr.push_back(group.options().get_lr());
 
   std::optional<TrainingProgressBar> bar;
   if (spec_.progress) bar.emplace(spec_.label, static_cast<int>(spec_.steps), *spec_.progress);

@@ -78,7 +78,8 @@ struct TrainingLoopSpec {
   int64_t stopAfterStep = 0;    // > 0: stop after this step with a checkpoint (tests, --stop-after)
   bool resume = false;
   std::optional<CheckpointStore> checkpoint;  // none: no checkpoints, nothing to resume
-  // The learning rate of step s for a parameter group whose rate was baseLr when the loop began.
+  // The learning rate of step s for a parameter group whose rate was baseLr when the optimiser was
+  // built (not the rate a loaded checkpoint left in it).
   std::function<double(int64_t step, double baseLr)> learningRate;
   double clipGradNorm = 0;  // > 0: the gradient's norm is clipped to it before each optimiser step
   std::function<std::string(int64_t step)> when;  // default "step <s+1> of <steps>"

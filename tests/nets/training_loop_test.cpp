@@ -114,6 +114,38 @@ TEST(TrainingLoop, StoppedAndResumedRunEqualsTheWholeOne) {
   std::filesystem::remove_all(partsDir);
 }
 
+// A schedule that scales the group's own rate (the field's steps down at 60% and 85%): resumed
+// after a drop, it scales the rate the optimiser was built with, not the dropped one a checkpoint
+// holds, so the rest of the run trains as the uninterrupted one did.
+TEST(TrainingLoop, AScheduleOnTheGroupsRateResumesAtTheRightRate) {
+  const auto wholeDir = freshDir("scaled_whole"), partsDir = freshDir("scaled_parts");
+  const auto scaled = [](int64_t step, double base) { return step < 5 ? base : base * 0.3; };
+  Toy whole;
+  TrainingLoopSpec wholeSpec = toySpec(whole, wholeDir, false);
+  wholeSpec.learningRate = scaled;
+  TrainingLoop wholeLoop(whole.optimizer, std::move(wholeSpec));
+  const TrainingLoopResult w = wholeLoop.run([&](const StepContext& c) { return toyStep(whole, c); });
+
+  Toy first;
+  TrainingLoopSpec firstSpec = toySpec(first, partsDir, false);
+  firstSpec.learningRate = scaled;
+  firstSpec.stopAfterStep = 7;  // after the drop at step 5
+  TrainingLoop firstLoop(first.optimizer, std::move(firstSpec));
+  EXPECT_TRUE(firstLoop.run([&](const StepContext& c) { return toyStep(first, c); }).stopped);
+
+  Toy resumed(99);
+  TrainingLoopSpec resumedSpec = toySpec(resumed, partsDir, true);
+  resumedSpec.learningRate = scaled;
+  TrainingLoop resumedLoop(resumed.optimizer, std::move(resumedSpec));
+  const TrainingLoopResult r = resumedLoop.run([&](const StepContext& c) { return toyStep(resumed, c); });
+  EXPECT_EQ(r.startStep, 7);
+  EXPECT_DOUBLE_EQ(r.rows.back().cells[2], 0.05 * 0.3);
+  expectSameWeights(whole, resumed);
+  expectSameLosses(w.rows, r.rows);
+  std::filesystem::remove_all(wholeDir);
+  std::filesystem::remove_all(partsDir);
+}
+
 TEST(TrainingLoop, AnInterruptCheckpointsTheStepInProgress) {
   std::signal(SIGINT, SIG_DFL);
   const auto dir = freshDir("interrupt");
