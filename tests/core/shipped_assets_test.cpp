@@ -9,8 +9,10 @@ namespace fs = std::filesystem;
 using dtf::findAssetsFrom;
 
 namespace {
+// In /tmp itself, not the suite's scratch folder: that lies inside the build folder, often inside
+// the repository, whose assets/ the search (which climbs the parent folders) would find.
 fs::path freshDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("dtf_assets_" + name + "_" + std::to_string(::getpid()));
+  fs::path d = fs::path("/tmp") / ("dtf_assets_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
