@@ -160,15 +160,7 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
                      static_cast<double>(opt.batch)}};
   });
   const auto& rows = run.rows;
-  if (run.stopped) {
-    PointClassifierTrainingResult stopped;
-    stopped.steps = run.steps;
-    stopped.seconds = run.seconds;
-    stopped.stopped = true;
-    stopped.interrupted = run.interrupted;
-    if (!rows.empty()) stopped.firstLoss = rows.front().cells[0], stopped.lastLoss = rows.back().cells[0];
-    return stopped;
-  }
+  if (run.stopped) return stoppedTrainingResult<PointClassifierTrainingResult>(run);
   net->eval();
   PointClassifierTrainingResult result;
   result.steps = opt.steps;

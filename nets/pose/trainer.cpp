@@ -128,15 +128,7 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
                      L.translation.item<double>(), L.size.item<double>()}};
   });
   const auto& rows = run.rows;
-  if (run.stopped) {
-    PoseTrainingResult stopped;
-    stopped.steps = run.steps;
-    stopped.seconds = run.seconds;
-    stopped.stopped = true;
-    stopped.interrupted = run.interrupted;
-    if (!rows.empty()) stopped.firstLoss = rows.front().cells[0], stopped.lastLoss = rows.back().cells[0];
-    return stopped;
-  }
+  if (run.stopped) return stoppedTrainingResult<PoseTrainingResult>(run);
   PoseTrainingResult result;
   result.steps = opt.steps;
   result.seconds = run.seconds;

@@ -140,6 +140,19 @@ struct TrainingLoopResult {
   bool stopped = false, interrupted = false;
 };
 
+// A trainer's result for a run that ended early with a checkpoint (stopped or interrupted): its
+// step count, time and the first and last logged losses (the first column of the log).
+template <typename Result>
+Result stoppedTrainingResult(const TrainingLoopResult& run) {
+  Result stopped;
+  stopped.steps = run.steps;
+  stopped.seconds = run.seconds;
+  stopped.stopped = true;
+  stopped.interrupted = run.interrupted;
+  if (!run.rows.empty()) stopped.firstLoss = run.rows.front().cells[0], stopped.lastLoss = run.rows.back().cells[0];
+  return stopped;
+}
+
 class TrainingLoop {
  public:
   // The optimiser holds the parameters trained (and what a checkpoint saves of it).
