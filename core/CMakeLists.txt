@@ -11,6 +11,7 @@ file(GLOB DTF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/detection/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/samples/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/nocs/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/training/*.cpp)
 add_library(dtf_core STATIC ${DTF_CORE_SOURCES})
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,6 +24,9 @@ function(dtf_add_test_suite name folder)
   # The scratch folder is set by the program itself (scratch_folder.cpp): gtest_discover_tests
   # splits a PROPERTIES value at its semicolons, so ENVIRONMENT carries one variable only.
   target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common/scratch_folder.cpp)
+  # Trees in the published NOCS layouts, written from the demo frames (tests/common/nocs_fixture.h).
+  target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common/nocs_fixture.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   gtest_discover_tests(${name} TEST_FILTER "-Long*" DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   gtest_discover_tests(${name} TEST_FILTER "Long*" TEST_PREFIX "long." DISCOVERY_TIMEOUT 60

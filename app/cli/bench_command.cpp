@@ -15,6 +15,7 @@
 #include "app/cli/command.h"
 #include "app/cli/pipeline_commands.h"
 #include "app/cli/shared_options.h"
+#include "app/options/capture_flags.h"
 #include "app/options/pipeline_flags.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -43,6 +44,7 @@ struct BenchArgs {
     return s;
   }();
   bool endToEndOnly = false;  // skip the optional stages' pass (it takes minutes)
+  CaptureSpec camera;         // --intrinsics, --depth-scale for every frame
 };
 
 // The frames of `folder`, or when it holds none those of its subfolders (assets/demo keeps its
@@ -63,6 +65,7 @@ std::vector<std::string> framesToBenchmark(const std::string& folder) {
 
 void runBench(const BenchArgs& a) {
   requireOutputFolder(a.out, "--out");
+  const FrameReadOptions readOptions = captureReadOptions(a.camera, FrameAnnotations::Auto);
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
   const nets::ResolvedPipelineSettings endToEndSettings = a.pipeline.resolve(0);
@@ -89,7 +92,7 @@ void runBench(const BenchArgs& a) {
   int framesDone = 0;
   for (const std::string& prefix : prefixes) {
     bar.update(framesDone++);
-    RgbdFrame frame = readNocsFrame(prefix, FrameReadOptions{false});
+    RgbdFrame frame = readNocsFrame(prefix, readOptions);
     width = frame.depthMm.cols;
     height = frame.depthMm.rows;
     nets::runPipeline(detector, pose, field, frame, plain);  // warm-up
@@ -176,6 +179,7 @@ CLI::App* addBenchCommand(CLI::App& app, SettingsProbe probe) {
                "time only the end-to-end runs (no refinement, code inference or meshes)");
   addDeviceOption(cmd, args->device);
   addThreadsOption(cmd, args->threads);
+  options::addCameraFlags(cmd, args->camera);
   cmd->callback([args, probe] {
     if (probe) probe(args->pipeline);
     else runBench(*args);

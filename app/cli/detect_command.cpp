@@ -23,11 +23,12 @@
 #include "app/cli/command.h"
 #include "app/cli/pipeline_commands.h"
 #include "app/cli/shared_options.h"
+#include "app/options/capture_flags.h"
 #include "app/options/pipeline_flags.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/number_format.h"
-#include "core/io/frame_prefix.h"
+#include "core/io/capture_files.h"
 #include "core/io/frame_warnings.h"
 #include "core/io/image_file.h"
 #include "core/io/nocs_frame_reader.h"
@@ -44,6 +45,7 @@ namespace dtf::cli {
 namespace {
 
 struct DetectArgs {
+  CaptureSpec capture;  // --frame, or --color and --depth; --intrinsics, --depth-scale
   std::string frame, out, overlay, device = "cpu";
   int threads = 0;
   // The models and the pipeline's options. The pose stage is on when the pose model folder holds
@@ -112,7 +114,9 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 void runDetect(DetectArgs a) {
   const auto start = std::chrono::steady_clock::now();
   nets::configureTorchThreads(a.threads);
-  a.frame = framePrefixOf(a.frame);
+  a.capture.frame = a.frame;
+  a.frame = capturePrefix(a.capture);
+  const FrameReadOptions readOptions = captureReadOptions(a.capture, FrameAnnotations::Auto);
   for (const std::string& png : {a.overlay, a.boxes})
     if (!png.empty() && std::filesystem::path(png).extension() != ".png")
       throw InputError(png, "must be a .png file name (the picture is a PNG)");
@@ -127,7 +131,7 @@ void runDetect(DetectArgs a) {
   auto stages = makeStages(a);
   const double loadMs = msSince(t0);
   t0 = std::chrono::steady_clock::now();
-  RgbdFrame frame = readNocsFrame(a.frame, FrameReadOptions{false});
+  RgbdFrame frame = readNocsFrame(a.frame, readOptions);
   for (const std::string& w : frameWarnings(frame)) std::cerr << "warning: " << w << "\n";
   requireDepthReadings(frame);
   const double readMs = msSince(t0);
@@ -206,8 +210,10 @@ CLI::App* addDetectCommand(CLI::App& app, SettingsProbe probe) {
       "detect",
       "detect objects in one frame: category, score, centre pixel, code and mask per object. Writes RESULT.json "
       "and, beside it, RESULT_mask_K.png (8-bit, 255 = object K of \"objects\", the frame's size)");
-  cmd->add_option("--frame", args->frame, "frame prefix DIR/NNNN (NNNN_color.png, NNNN_depth.png), or one of its files")
-      ->required();
+  cmd->add_option("--frame", args->frame,
+                  "frame prefix DIR/NNNN (NNNN_color.png or .jpg, NNNN_depth.png), or one of its files; or give "
+                  "--color and --depth");
+  options::addCaptureFlags(cmd, args->capture);
   cmd->add_option("--out", args->out, "RESULT.json (masks are written beside it)")->required();
   options::addModelFolderFlags(cmd, args->pipeline);
   cmd->get_option("--pose")->description(

@@ -48,6 +48,7 @@ struct PipelineEvalArgs : EvalArgs {
   nets::PipelineSettings pipeline;
   std::string masks = "detector", objectsDir;  // objectsDir: where gt.json and pred.json go
   bool noChamfer = false;
+  bool scored = true;  // false: a split of frames without ground truth, predictions only (checkSplit)
 };
 
 // The settings a run resolves: ground-truth masks come with the true categories, leaving nothing
@@ -144,6 +145,7 @@ nlohmann::json evalPipelineStage(const PipelineEvalArgs& a) {
   o.pipeline = nets::pipelineOptions(settings, field, nets::loadPointClassifierFor(settings));
   o.chamfer = !a.noChamfer;
   o.maxFrames = a.maxFrames;
+  o.groundTruth = a.scored;
   std::unique_ptr<TrainingProgressBar> bar;
   nets::PipelineEvaluation ev = nets::evaluatePipeline(detector.get(), pose, field, a.data, a.split, o, [&](int done, int total) {
     if (!bar) bar = std::make_unique<TrainingProgressBar>("eval pipeline", total, std::cerr);
@@ -161,7 +163,8 @@ nlohmann::json evalPipelineStage(const PipelineEvalArgs& a) {
                  "see \"dropped_objects\" in the report\n";
   if (!a.objectsDir.empty()) {
     nets::writePipelineObjects(a.objectsDir, ev);
-    std::cout << "objects written to " << a.objectsDir << "/gt.json and pred.json (dtf metrics reads them)\n";
+    if (ev.scored) std::cout << "objects written to " << a.objectsDir << "/gt.json and pred.json (dtf metrics reads them)\n";
+    else std::cout << "predicted objects written to " << a.objectsDir << "/pred.json\n";
   }
   nlohmann::json j = ev.toJson();
   j.update(settings.toJson());
@@ -191,11 +194,40 @@ void checkOutput(const EvalArgs& a) {
   requireOutputFolder(a.out, "--out");
 }
 
-void checkSplit(const EvalArgs& a) {
+// `annotations`: the files every frame needs to be scored (the detector's mask and meta; the
+// pipeline's gt.json too). A split of bare captures would otherwise stop at its first frame's
+// missing mask, or, with masks but no gt.json, score every prediction a false positive and print
+// a table of zeros. Returns true when every frame has them; false when none has and
+// `allowUnscored` (predictions only); otherwise a split lacking them is an error ending in
+// `advice` (and a split with some is always one: half a table would read like a whole one).
+bool checkSplit(const EvalArgs& a, const std::vector<std::string>& annotations, bool allowUnscored = false,
+                const std::string& advice = "run dtf detect --frame DIR/NNNN (or the viewer's Detect)") {
   // An empty split would print a table "over 0 frames" and exit 0: say what is missing instead.
   const std::filesystem::path scenes = std::filesystem::path(a.data) / "scenes" / a.split;
   if (!std::filesystem::is_directory(scenes)) throw InputError(scenes.string(), "no such folder (expected DIR/scenes/<split>)");
-  if (listNocsFrames(scenes.string()).empty()) throw InputError(scenes.string(), "holds no frames (NNNN_color.png)");
+  std::vector<std::string> frames = listNocsFrames(scenes.string());
+  if (frames.empty()) throw InputError(scenes.string(), "holds no frames (NNNN_color.png)");
+  if (a.maxFrames > 0 && frames.size() > static_cast<size_t>(a.maxFrames)) frames.resize(static_cast<size_t>(a.maxFrames));
+  std::string list;
+  for (const std::string& suffix : annotations) list += (list.empty() ? "NNNN" : ", NNNN") + suffix;
+  size_t without = 0;
+  std::string firstMissing;
+  for (const std::string& prefix : frames)
+    for (const std::string& suffix : annotations)
+      if (!std::filesystem::exists(prefix + suffix)) {
+        if (without++ == 0) firstMissing = prefix + suffix;
+        break;
+      }
+  if (without == 0) return true;
+  if (without == frames.size() && allowUnscored) return false;
+  const std::string why =
+      ": dtf eval scores predictions against ground truth; for predictions on frames without it, " + advice;
+  if (without == frames.size())
+    throw InputError(scenes.string(), "has no ground truth to score (each frame needs " + list + "; none of its " +
+                                          std::to_string(frames.size()) + " frame(s) has them all: " + firstMissing +
+                                          " is missing)" + why);
+  throw InputError(scenes.string(), std::to_string(without) + " of its " + std::to_string(frames.size()) +
+                                        " frame(s) lack ground truth, the first " + firstMissing + why);
 }
 
 void writeResult(const EvalArgs& a, const nlohmann::json& result) {
@@ -264,7 +296,15 @@ CLI::App* addPipelineStage(CLI::App* eval, const SettingsProbe& probe) {
     checkOutput(*args);
     if (!args->objectsDir.empty() && std::filesystem::exists(args->objectsDir) && !std::filesystem::is_directory(args->objectsDir))
       throw InputError(args->objectsDir, "is a file: --objects needs a folder for gt.json and pred.json");
-    checkSplit(*args);
+    // A split of the user's own captures: their predictions are still worth a run (pred.json and
+    // the timings), but only where they are written somewhere.
+    const bool canRunUnscored = args->masks == "detector" && !args->objectsDir.empty();
+    args->scored = checkSplit(*args, {"_mask.png", "_meta.txt", "_gt.json"}, canRunUnscored,
+                              args->masks == "gt" ? "run dtf eval pipeline without --masks gt and with --objects DIR"
+                                                  : "add --objects DIR to write them to DIR/pred.json");
+    if (!args->scored)
+      std::cout << "no ground truth in " << (std::filesystem::path(args->data) / "scenes" / args->split).string()
+                << ": predictions only, nothing scored\n";
     writeResult(*args, evalPipelineStage(*args));
   });
   return cmd;
@@ -283,7 +323,7 @@ CLI::App* addDetectorStage(CLI::App* eval, const CLI::App& pipelineStage) {
   refuseOptionsOf(cmd, pipelineStage);
   cmd->callback([args] {
     checkOutput(*args);
-    checkSplit(*args);
+    checkSplit(*args, {"_mask.png", "_meta.txt"});
     writeResult(*args, evalDetectorStage(*args));
   });
   return cmd;

@@ -11,7 +11,9 @@
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/category.h"
+#include "core/io/nocs_frame_reader.h"
 #include "core/samples/pose_samples.h"
+#include "core/samples/scene_sample_index.h"
 #include "core/training/interrupt.h"
 #include "nets/classifier/trainer.h"
 #include "nets/training/torch_runtime.h"
@@ -20,7 +22,8 @@ namespace dtf::cli {
 namespace {
 
 struct TrainClassifierArgs {
-  std::string data, config, out, split = "train", validation, validationSplit = "test", device = "cpu";
+  std::string data, config, out, split = "train", validation, validationSplit = "test", device = "cpu",
+      sceneSamples = "auto";
   int threads = 0;
   int steps = 0;
   bool resume = false;
@@ -45,13 +48,27 @@ void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
   if (a.steps > 0) config.training.steps = a.steps;
   const int minPoints = static_cast<int>(config.training.minPoints);
   SceneSampleStats stats;
-  auto train = loadSceneSamples(a.data, a.split, minPoints, 2048, &stats, config.distractorClass);
+  const bool stream = a.sceneSamples == "stream" ||
+                      (a.sceneSamples == "auto" &&
+                       listNocsFrames(std::filesystem::path(a.data) / "scenes" / a.split).size() > kInMemorySceneFramesLimit);
+  std::vector<PoseTrainingSample> train;
+  std::unique_ptr<SceneSampleIndex> trainIndex;
+  long trainDistractors = 0;
+  if (stream) {
+    trainIndex = std::make_unique<SceneSampleIndex>(
+        SceneSampleIndex::build(a.data, a.split, minPoints, 2048, &stats, config.distractorClass));
+    for (size_t i = 0; i < trainIndex->size(); ++i) trainDistractors += trainIndex->category(i) == Category::Distractor;
+  } else {
+    train = loadSceneSamples(a.data, a.split, minPoints, 2048, &stats, config.distractorClass);
+  }
   auto distractors = [](const std::vector<PoseTrainingSample>& samples) {
     return std::count_if(samples.begin(), samples.end(), [](const auto& s) { return s.category == Category::Distractor; });
   };
-  std::cout << "training clouds: " << train.size() << " (" << distractors(train) << " distractors) of " << stats.frames << " frames (" << stats.skippedFewPoints
-            << " with fewer than " << minPoints << " points skipped); " << torch::get_num_threads() << " thread(s), device "
-            << a.device << "\n";
+  if (!stream) trainDistractors = distractors(train);
+  std::cout << "training clouds: " << (stream ? trainIndex->size() : train.size()) << " (" << trainDistractors
+            << " distractors) of " << stats.frames << " frames (" << stats.skippedFewPoints << " with fewer than "
+            << minPoints << " points skipped" << (stream ? ", streamed from disk" : "") << "); "
+            << torch::get_num_threads() << " thread(s), device " << a.device << "\n";
   std::vector<PoseTrainingSample> validation;
   if (!a.validation.empty()) {
     validation = loadSceneSamples(a.validation, a.validationSplit, minPoints, 2048, nullptr, config.distractorClass);
@@ -63,7 +80,8 @@ void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
   nets::PointClassifierTrainingResult r;
   {
     TrainingInterruptScope interrupts;
-    r = nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cerr, provenance);
+    r = stream ? nets::trainPointClassifier(config, *trainIndex, validation, a.out, device, a.resume, std::cerr, provenance)
+               : nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cerr, provenance);
   }
   if (r.interrupted)
     exitInterruptedTraining(command, "step " + std::to_string(r.steps) + " of " + std::to_string(config.training.steps),
@@ -90,6 +108,12 @@ void registerTrainClassifier(CLI::App& app) {
       ->capture_default_str();
   addDeviceOption(cmd, args->device);
   addThreadsOption(cmd, args->threads);
+  cmd->add_option("--scene-samples", args->sceneSamples,
+                  "how the training clouds are held: memory, stream (an index of the objects; each cloud read from "
+                  "its frame when drawn, memory flat in the number of frames; the validation clouds stay in memory), "
+                  "auto (stream above " + std::to_string(kInMemorySceneFramesLimit) + " frames)")
+      ->check(CLI::IsMember({"auto", "memory", "stream"}))
+      ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
   cmd->callback([args, cmd] { runTrainClassifier(*args, *cmd); });
 }

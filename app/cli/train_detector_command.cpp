@@ -1,11 +1,15 @@
 // `dtf train detector --data DIR --config FILE --out DIR [--field MODEL_DIR] [--split train]
-//  [--device cpu|cuda] [--threads N] [--resume] [--max-frames N] [--init MODEL_DIR]`: trains the
+//  [--device cpu|cuda] [--threads N] [--resume] [--max-frames N] [--init MODEL_DIR]
+//  [--frames auto|memory|stream]`: trains the
 // RGB-D detector on DIR/scenes/<split>, with its V map supervised by the field model's
 // per-instance codes (no --field: no code loss). --init starts from a trained detector's weights
 // (fine-tuning on more frames, or on another data set) instead of random ones. OUT receives the model (detector_config.json, detector.pt), the
 // checkpoint (resumable with --resume), training_log.csv, loss_curve.png and training.json.
+// --frames stream reads each batch's frames from disk when it is drawn (one batch read ahead), so
+// memory does not grow with the set; the losses and weights are those of the in-memory run.
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app/cli/command.h"
@@ -13,6 +17,7 @@
 #include "app/cli/training_interruption.h"
 #include "core/common/atomic_file.h"
 #include "core/common/number_format.h"
+#include "core/io/meta_file.h"
 #include "core/training/interrupt.h"
 #include "nets/detector/model.h"
 #include "nets/detector/trainer.h"
@@ -22,7 +27,7 @@ namespace dtf::cli {
 namespace {
 
 struct TrainDetectorArgs {
-  std::string data, config, out, field, init, split = "train", device = "cpu";
+  std::string data, config, out, field, init, split = "train", device = "cpu", frames = "auto";
   int threads = 0, maxFrames = 0;
   bool resume = false;
 };
@@ -39,12 +44,38 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
     config.codeSize = codes.codeSize;
   }
   const auto sceneDir = std::filesystem::path(a.data) / "scenes" / a.split;
-  std::cout << "loading frames of " << sceneDir.string() << " ...\n";
-  auto frames = nets::loadDetectorFrames(sceneDir, config, a.field.empty() ? nullptr : &codes, a.maxFrames);
+  const nets::FieldCodeTable* codeTable = a.field.empty() ? nullptr : &codes;
+  const nets::FrameHolding holding = nets::parseFrameHolding(a.frames);
+  // Listing first (cheap) decides whether the frames fit in memory.
+  std::unique_ptr<nets::StreamedFrameSource> streamed =
+      std::make_unique<nets::StreamedFrameSource>(sceneDir, config, codeTable, a.maxFrames);
+  const size_t frameCount = streamed->size();
+  const bool stream = nets::streamFrames(holding, frameCount, config);
+  std::vector<nets::DetectorFrame> frames;
+  std::unique_ptr<nets::InMemoryFrameSource> inMemory;
+  // Objects are counted from the prepared frames in memory, and from meta.txt when streaming (so
+  // that nothing but the listing is read ahead): there an object without mask pixels still counts.
   int objects = 0, withCode = 0;
-  for (const auto& f : frames)
-    for (const auto& inst : f.instances) ++objects, withCode += inst.code.empty() ? 0 : 1;
-  std::cout << frames.size() << " frames, " << objects << " objects (" << withCode << " with a field code)\n";
+  if (stream) {
+    std::cout << frameCount << " frames in " << sceneDir.string() << ", streamed from disk ("
+              << (holding == nets::FrameHolding::Auto ? "more than fit in memory" : "--frames stream") << ")\n";
+    for (const std::string& prefix : streamed->prefixes())
+      for (const MetaEntry& e : readMetaFile(prefix + "_meta.txt")) {
+        if (e.category == Category::Distractor) continue;
+        ++objects;
+        withCode += codeTable && codeTable->find(e.model) ? 1 : 0;
+      }
+    std::cout << objects << " objects in meta.txt (" << withCode << " with a field code)\n";
+  } else {
+    std::cout << "loading frames of " << sceneDir.string() << " ...\n";
+    streamed.reset();
+    frames = nets::loadDetectorFrames(sceneDir, config, codeTable, a.maxFrames);
+    inMemory = std::make_unique<nets::InMemoryFrameSource>(frames);
+    for (const auto& f : frames)
+      for (const auto& inst : f.instances) ++objects, withCode += inst.code.empty() ? 0 : 1;
+    std::cout << frames.size() << " frames, " << objects << " objects (" << withCode << " with a field code)\n";
+  }
+  nets::DetectorFrameSource& source = stream ? static_cast<nets::DetectorFrameSource&>(*streamed) : *inMemory;
   if (!a.field.empty() && withCode == 0)
     std::cout << "warning: no object's model name is in " << a.field << "/manifest.json: the code loss is off\n";
 
@@ -73,7 +104,7 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
   nets::DetectorTrainingReport report;
   {
     TrainingInterruptScope interrupts;
-    report = nets::trainDetector(model.net, frames, config, options);
+    report = nets::trainDetector(model.net, source, config, options);
   }
   if (report.interrupted)
     exitInterruptedTraining(command, "step " + std::to_string(report.stoppedAt) + " of " + std::to_string(config.steps),
@@ -85,7 +116,7 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
   nets::writeDetectorLossCurve(out / "loss_curve.png", report.log);
   nlohmann::json training = {{"data", a.data},         {"split", a.split},
                              {"field", a.field},       {"init", a.init},
-                             {"frames", frames.size()},
+                             {"frames", frameCount},  {"frames_streamed", stream},
                              {"objects", objects},     {"objects_with_code", withCode},
                              {"steps", report.steps},  {"resumed_from", report.resumedFrom},
                              {"seconds", report.seconds}, {"threads", torch::get_num_threads()},
@@ -107,6 +138,12 @@ void registerTrainDetector(CLI::App& app) {
   addDeviceOption(cmd, args->device);
   addThreadsOption(cmd, args->threads);
   cmd->add_option("--max-frames", args->maxFrames, "use only the first N frames (0 = all)")->capture_default_str();
+  cmd->add_option("--frames", args->frames,
+                  "how the frames are held: memory, stream (read from disk batch by batch, memory flat in the "
+                  "number of frames), auto (stream when the prepared frames would take more than " +
+                      std::to_string(nets::kInMemoryFrameBytesLimit >> 20) + " MiB)")
+      ->check(CLI::IsMember({"auto", "memory", "stream"}))
+      ->capture_default_str();
   cmd->add_option("--init", args->init, "start from this trained detector folder's weights (fine-tuning)");
   cmd->add_flag("--resume", args->resume, "continue from OUT/detector_checkpoint.pt");
   cmd->callback([args, cmd] { runTrainDetector(*args, *cmd); });

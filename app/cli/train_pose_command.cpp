@@ -13,7 +13,9 @@
 #include "core/common/error.h"
 #include "core/common/number_format.h"
 #include "core/io/intrinsics_file.h"
+#include "core/io/nocs_frame_reader.h"
 #include "core/samples/pose_samples.h"
+#include "core/samples/scene_sample_index.h"
 #include "core/training/interrupt.h"
 #include "nets/field/model_io.h"
 #include "nets/pose/field_link.h"
@@ -27,7 +29,7 @@ namespace dtf::cli {
 namespace {
 
 struct TrainPoseArgs {
-  std::string data, config, out, field, split = "train", device = "cpu";
+  std::string data, config, out, field, split = "train", device = "cpu", sceneSamples = "auto";
   int threads = 0;
   int steps = 0;  // > 0 replaces the config's training.steps (the ablation runs shorter)
   int stopAfter = 0;
@@ -77,12 +79,24 @@ void runTrainPose(const TrainPoseArgs& a, const CLI::App& command) {
 
   std::vector<ViewInstance> instances;
   const bool haveScenes = std::filesystem::is_directory(std::filesystem::path(a.data) / "scenes" / a.split);
+  std::unique_ptr<SceneSampleIndex> sceneIndex;
   if (haveScenes) {
     SceneSampleStats stats;
-    in.sceneSamples = loadSceneSamples(a.data, a.split, static_cast<int>(in.config.training.minPoints), 2048, &stats);
-    std::cout << "scenes: " << stats.frames << " frames, " << in.sceneSamples.size() << " objects ("
-              << stats.skippedFewPoints << " with fewer than " << in.config.training.minPoints << " points skipped)\n";
-    instances = loadViewInstances(a.data, a.split, in.sceneSamples);
+    const int minPoints = static_cast<int>(in.config.training.minPoints);
+    const bool stream = a.sceneSamples == "stream" ||
+                        (a.sceneSamples == "auto" &&
+                         listNocsFrames(std::filesystem::path(a.data) / "scenes" / a.split).size() > kInMemorySceneFramesLimit);
+    if (stream) {
+      sceneIndex = std::make_unique<SceneSampleIndex>(SceneSampleIndex::build(a.data, a.split, minPoints, 2048, &stats));
+      in.sceneIndex = sceneIndex.get();
+      instances = loadViewInstances(a.data, a.split, *sceneIndex);
+    } else {
+      in.sceneSamples = loadSceneSamples(a.data, a.split, minPoints, 2048, &stats);
+      instances = loadViewInstances(a.data, a.split, in.sceneSamples);
+    }
+    std::cout << "scenes: " << stats.frames << " frames, " << (sceneIndex ? sceneIndex->size() : in.sceneSamples.size())
+              << " objects (" << stats.skippedFewPoints << " with fewer than " << minPoints << " points skipped)"
+              << (sceneIndex ? ", streamed from disk" : "") << "\n";
   } else {
     // No scenes of this split: the viewpoint-sampled clouds of its instances are the training set.
     if (!in.config.strategies.viewpointSampling || in.config.training.viewsPerInstance <= 0)
@@ -105,7 +119,7 @@ void runTrainPose(const TrainPoseArgs& a, const CLI::App& command) {
     std::cout << "viewpoint sampling: " << in.viewSamples.size() << " partial clouds of " << instances.size()
               << " instances\n";
   }
-  in.meanSizes = meanCategorySizes(haveScenes ? in.sceneSamples : in.viewSamples);
+  in.meanSizes = sceneIndex ? meanCategorySizes(*sceneIndex) : meanCategorySizes(haveScenes ? in.sceneSamples : in.viewSamples);
   in.provenance = {{"data", a.data}, {"split", a.split}, {"field", a.field}, {"device", a.device}, {"config_file", a.config}};
   nets::PoseTrainingResult r;
   {
@@ -139,6 +153,12 @@ void registerTrainPose(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--stop-after", args->stopAfter, "stop after step N with a checkpoint (continue later with --resume)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scene-samples", args->sceneSamples,
+                  "how the scenes' object clouds are held: memory, stream (an index of the objects; each batch's "
+                  "clouds read from their frames when drawn, memory flat in the number of frames), auto (stream "
+                  "above " + std::to_string(kInMemorySceneFramesLimit) + " frames)")
+      ->check(CLI::IsMember({"auto", "memory", "stream"}))
+      ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
   cmd->callback([args, cmd] { runTrainPose(*args, *cmd); });
 }

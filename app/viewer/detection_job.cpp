@@ -1,6 +1,7 @@
 #include "app/viewer/detection_job.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "app/viewer/frame_list.h"
 #include "core/common/error.h"
@@ -125,7 +126,13 @@ void DetectionJob::work(std::shared_ptr<const FrameScene> scene, long sceneVersi
       p.points = o.points;
       outcome.objects.push_back(std::move(p));
     }
-    for (const nets::PipelineDrop& d : result.dropped) ++(d.distractor ? outcome.droppedAsDistractors : outcome.droppedOther);
+    for (const nets::PipelineDrop& d : result.dropped) {
+      ++(d.distractor ? outcome.droppedAsDistractors : outcome.droppedOther);
+      if (d.distractor || d.category == Category::Distractor) continue;
+      char score[16];
+      std::snprintf(score, sizeof score, "%.2f", d.score);
+      outcome.leftOut.push_back(categoryName(d.category) + " " + score + ": " + d.reason);
+    }
     matchToGroundTruth(outcome.objects, scene->groundTruth);
     outcome.loadSeconds = std::chrono::duration<double>(t1 - t0).count();
     outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

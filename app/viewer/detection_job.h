@@ -39,6 +39,10 @@ struct DetectionOutcome {
   // Detections the pipeline left out: taken for distractors by the point classifier, or with
   // too few depth points under their mask.
   int droppedAsDistractors = 0, droppedOther = 0;
+  // One line per detection of the six categories that got no pose ("mug 0.42: 12 valid depth
+  // points under the mask (fewer than 32)"), for the Objects panel: on a real capture's holes an
+  // object the detector found must not vanish without a word.
+  std::vector<std::string> leftOut;
 };
 
 class DetectionJob {

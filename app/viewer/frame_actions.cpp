@@ -13,7 +13,7 @@ namespace {
 // Loads prefixes[index] of `list` into the state, or sets state.error and changes nothing.
 bool show(ViewerState& state, const FrameList& list, int index) {
   try {
-    auto scene = std::make_shared<FrameScene>(loadFrameScene(list.prefixes.at(index)));
+    auto scene = std::make_shared<FrameScene>(loadFrameScene(list.prefixes.at(index), list.read));
     const bool first = !state.scene;
     state.frames = list;
     state.frames.index = index;
@@ -24,7 +24,9 @@ bool show(ViewerState& state, const FrameList& list, int index) {
     state.selected = -1;
     clearPredictions(state);
     if (first) state.camera = cameraForScene(*state.scene);
-    state.status = std::to_string(state.scene->groundTruth.size()) + " ground-truth object(s), " +
+    // A bare capture says so: "0 ground-truth objects" reads like annotations that found nothing.
+    state.status = (state.scene->frame.gt ? std::to_string(state.scene->groundTruth.size()) + " ground-truth object(s), "
+                                          : std::string("no ground truth, ")) +
                    std::to_string(state.scene->cloud.points.size()) + " points";
     for (const std::string& w : frameWarnings(state.scene->frame)) state.status += "\nwarning: " + w;
     return true;
@@ -39,7 +41,7 @@ bool show(ViewerState& state, const FrameList& list, int index) {
 bool openInput(ViewerState& state, const std::string& input) {
   FrameList list;
   try {
-    list = resolveFrameInput(input);
+    list = resolveFrameInput(input, state.frameRead);
   } catch (const std::exception& e) {
     state.error = e.what();
     return false;
@@ -54,6 +56,17 @@ bool openInput(ViewerState& state, const std::string& input) {
     }
   }
   return true;
+}
+
+bool openCapture(ViewerState& state, const CaptureSpec& spec) {
+  FrameList list;
+  try {
+    list = captureFrameList(spec);
+  } catch (const std::exception& e) {
+    state.error = e.what();
+    return false;
+  }
+  return show(state, list, 0);
 }
 
 bool stepFrame(ViewerState& state, int delta) {

@@ -10,6 +10,9 @@ namespace dtf::viewer {
 // Opens a frame prefix, a folder of frames or a data set root (frame_list.h) and shows its first
 // (or named) frame; adds it to the recent files. Returns false, with state.error set, on failure.
 bool openInput(ViewerState& state, const std::string& input);
+// Opens the one frame of --color FILE --depth FILE (frame_list.h's captureFrameList). Returns
+// false, with state.error set, on failure.
+bool openCapture(ViewerState& state, const CaptureSpec& spec);
 // Shows frame index + delta of the open folder (clamped). Returns false when nothing changed.
 bool stepFrame(ViewerState& state, int delta);
 // Selects ground-truth object k (-1: none; out of range: none).

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <system_error>
 
+#include "app/viewer/frame_scene.h"
 #include "core/common/error.h"
 #include "core/common/shipped_assets.h"
+#include "core/io/frame_prefix.h"
 #include "core/io/nocs_frame_reader.h"
 
 namespace dtf::viewer {
@@ -15,7 +17,8 @@ bool hasFrames(const fs::path& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.size() > 10 && name.compare(name.size() - 10, 10, "_color.png") == 0) return true;
+    for (const std::string suffix : {"_color.png", "_color.jpg", "_color.jpeg"})
+      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) return true;
   }
   return false;
 }
@@ -39,11 +42,25 @@ fs::path framesFolder(const fs::path& dir) {
 
 }  // namespace
 
-FrameList resolveFrameInput(const std::string& input) {
-  if (input.empty()) throw InputError("(no path)", "nothing to open");
-  const fs::path path(input);
-  std::error_code ec;
+FrameList resolveFrameInput(const std::string& input) { return resolveFrameInput(input, viewerReadOptions()); }
+
+FrameList captureFrameList(const CaptureSpec& spec) {
   FrameList list;
+  list.read = captureReadOptions(spec, FrameAnnotations::Auto);
+  list.prefixes = {capturePrefix(spec)};
+  return list;
+}
+
+FrameList resolveFrameInput(const std::string& argument, const FrameReadOptions& read) {
+  if (argument.empty()) throw InputError("(no path)", "nothing to open");
+  std::error_code ec;
+  // A frame's file (0000_color.png, as a file dialog or tab completion gives it) opens its frame.
+  const std::string input = fs::is_directory(argument, ec) ? argument : framePrefixOf(argument);
+  const fs::path path(input);
+  FrameList list;
+  list.read = read;
+  list.read.colorFile.clear();
+  list.read.depthFile.clear();
   if (fs::is_directory(path, ec)) {
     const fs::path folder = framesFolder(path);
     if (folder.empty())
@@ -51,7 +68,7 @@ FrameList resolveFrameInput(const std::string& input) {
     list.prefixes = listNocsFrames(folder);
     return list;
   }
-  if (!fs::exists(input + "_color.png", ec))
+  if (!fs::exists(colorFileOf(input), ec))
     throw InputError(input, "neither a folder nor a frame prefix (" + input + "_color.png does not exist)");
   const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   list.prefixes = listNocsFrames(parent);

@@ -23,9 +23,15 @@ std::string findInstanceMesh(const std::string& prefix, const std::string& model
   return {};
 }
 
-FrameScene loadFrameScene(const std::string& prefix, int pointStride) {
+FrameReadOptions viewerReadOptions() {
+  FrameReadOptions o;
+  o.annotations = FrameAnnotations::Auto;
+  return o;
+}
+
+FrameScene loadFrameScene(const std::string& prefix, const FrameReadOptions& read, int pointStride) {
   FrameScene scene;
-  scene.frame = readNocsFrame(prefix);
+  scene.frame = readNocsFrame(prefix, read);
   const RgbdFrame& f = scene.frame;
 
   cv::Mat select(f.depthMm.size(), CV_8UC1, cv::Scalar(0));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry/triangle_mesh.h"
+#include "core/io/nocs_frame_reader.h"
 #include "core/io/rgbd_frame.h"
 
 namespace dtf::viewer {
@@ -26,9 +27,17 @@ struct FrameScene {
   float depthMinM = 0, depthMaxM = 0;  // 1st..99th percentile of the valid depth readings
 };
 
-// Reads the frame (core/io), back-projects every `pointStride`-th pixel of each row and column.
-// Throws InputError naming the file on bad input (see readNocsFrame).
-FrameScene loadFrameScene(const std::string& prefix, int pointStride = 1);
+// How the viewer reads a frame unless told otherwise: annotations when they are there, a bare
+// capture (colour, depth, camera) otherwise.
+FrameReadOptions viewerReadOptions();
+
+// Reads the frame (core/io) as `read` says, back-projects every `pointStride`-th pixel of each row
+// and column. A frame without gt.json has no ground-truth objects. Throws InputError naming the
+// file on bad input (see readNocsFrame).
+FrameScene loadFrameScene(const std::string& prefix, const FrameReadOptions& read, int pointStride = 1);
+inline FrameScene loadFrameScene(const std::string& prefix, int pointStride = 1) {
+  return loadFrameScene(prefix, viewerReadOptions(), pointStride);
+}
 
 // DIR/instances/<split>/<model>.ply for a frame at DIR/scenes/<split>/NNNN, any split; empty
 // when there is none.

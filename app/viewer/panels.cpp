@@ -243,8 +243,10 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
     ImGui::TextWrapped("%s", state.detectStatus.c_str());
   if (!state.predictions.empty()) {
     ImGui::Checkbox("detections (red)", &state.showPredictions);
-    ImGui::SameLine();
-    ImGui::Checkbox("ground truth (green)", &state.showGroundTruth);
+    if (!state.scene->groundTruth.empty()) {
+      ImGui::SameLine();
+      ImGui::Checkbox("ground truth (green)", &state.showGroundTruth);
+    }
     // Near-zero scores are objects the points barely support: listed only on request.
     ImGui::SetNextItemWidth(80);
     if (ImGui::SliderFloat("hide scores below", &state.minListedScore, 0.f, 0.5f, "%.2f")) ++state.predictionsVersion;
@@ -254,10 +256,16 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
     }
     predictionTable(state);
   }
+  // Detections without a pose (too few depth points under the mask): listed, not silently lost.
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  for (const std::string& line : state.leftOutDetections) ImGui::TextWrapped("no pose: %s", line.c_str());
+  ImGui::PopStyleColor();
   // The shape view is about one shape: the frame's truth would only be in the way.
   if (state.viewMode == ViewMode::Scene) {
     if (state.scene->groundTruth.empty()) {
-      ImGui::TextDisabled("This frame has no ground truth (gt.json).");
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+      ImGui::TextWrapped("No ground truth for this frame (no gt.json): nothing to compare detections with.");
+      ImGui::PopStyleColor();
     } else if (state.predictions.empty() || ImGui::CollapsingHeader("Ground truth")) {
       ImGui::TextWrapped("Ground truth (green boxes); click a row to select.");
       groundTruthTable(state);

@@ -26,6 +26,7 @@ bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
     return false;
   }
   state.predictions = std::move(outcome.objects);
+  state.leftOutDetections = std::move(outcome.leftOut);
   std::stable_sort(state.predictions.begin(), state.predictions.end(),
                    [](const PredictedObject& a, const PredictedObject& b) { return a.score > b.score; });
   ++state.predictionsVersion;
@@ -54,6 +55,7 @@ int hiddenPredictions(const ViewerState& state) {
 
 void clearPredictions(ViewerState& state) {
   state.predictions.clear();
+  state.leftOutDetections.clear();
   ++state.predictionsVersion;
   state.selectedPrediction = -1;
   state.detectStatus.clear();

@@ -88,7 +88,24 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   detection_ = std::make_unique<DetectionJob>(folders, pipeline);
   loadFieldWeights(state_, folders);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");
-  if (!options_.framePrefix.empty()) {
+  // --intrinsics and --depth-scale apply to every frame opened; a bad one opens nothing, since a
+  // frame read with another camera or other units would look plausible.
+  bool cameraFlagsRead = true;
+  try {
+    state_.frameRead = captureReadOptions(options_.capture, FrameAnnotations::Auto);
+    state_.frameRead.colorFile.clear();
+    state_.frameRead.depthFile.clear();
+  } catch (const std::exception& e) {
+    state_.error = e.what();
+    cameraFlagsRead = false;
+  }
+  if (!cameraFlagsRead) {
+    // Nothing opens; state_.error says why.
+  } else if (!options_.capture.color.empty() || !options_.capture.depth.empty()) {
+    CaptureSpec spec = options_.capture;
+    spec.frame = options_.framePrefix;
+    openCapture(state_, spec);
+  } else if (!options_.framePrefix.empty()) {
     openInput(state_, options_.framePrefix);
   } else if (!options_.noDemo) {
     const std::filesystem::path demo = findDemoFolder();

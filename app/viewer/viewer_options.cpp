@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/options/capture_flags.h"
 #include "app/options/pipeline_flags.h"
 
 namespace dtf::viewer {
@@ -19,6 +20,7 @@ void addViewerOptions(CLI::App& app, ViewerOptions& options) {
   app.add_option("--frame,input", options.framePrefix,
                  "A NOCS-layout frame prefix (DIR/scenes/test/0000), a folder of frames or a data set root; "
                  "default: the bundled demo");
+  options::addCaptureFlags(&app, options.capture);
   app.add_flag("--no-demo", options.noDemo, "Start empty instead of opening the bundled demo");
   app.add_option("--select", options.select,
                  "Select object K after opening: with --detect the K-th detection in score order, else ground-truth "

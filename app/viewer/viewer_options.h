@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/capture_files.h"
 #include "nets/pipeline/settings.h"
 
 namespace dtf::viewer {
@@ -14,6 +15,8 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   int frames = 0;               // quit after this many frames; 0: when the window closes
   std::string framePrefix;      // a NOCS-layout frame prefix, a folder of frames or a data set root
+  // --color FILE --depth FILE (one frame, instead of framePrefix), --intrinsics, --depth-scale.
+  CaptureSpec capture;
   bool noDemo = false;          // start empty instead of opening the bundled demo
   int select = -1;              // ground-truth object to select after opening
   std::vector<std::string> panels;  // panels to show ("scene", "frame", "image", "objects", "help", "editor", "interp", "export"); empty: defaults

@@ -36,6 +36,8 @@ struct ViewerState {
 
   std::string framePrefix;  // the frame shown ("" when none)
   FrameList frames;
+  // How a frame the user opens is read: annotations when there, --intrinsics and --depth-scale.
+  FrameReadOptions frameRead = viewerReadOptions();
   std::shared_ptr<const FrameScene> scene;  // null until a frame opened
   long sceneVersion = 0;                    // bumped whenever `scene` changes (GPU copies follow)
   int selected = -1;                        // index into scene->groundTruth, -1 for none
@@ -44,6 +46,7 @@ struct ViewerState {
   std::vector<PredictedObject> predictions;
   long predictionsVersion = 0;  // bumped whenever `predictions` (or their meshes) change
   int selectedPrediction = -1;
+  std::vector<std::string> leftOutDetections;  // DetectionOutcome::leftOut of the last run
   // Detections scoring below this are left out of the table, the boxes and the meshes (the
   // Objects panel says how many, and its slider lowers it); the selected one always shows.
   float minListedScore = 0.05f;

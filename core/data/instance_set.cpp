@@ -94,6 +94,27 @@ int splitOrder(const std::string& name) {
   return s ? static_cast<int>(*s) : 3;
 }
 
+// OpenMesh's writers are process-wide singletons (and core/io quiets its global log streams while
+// writing): one mesh file at a time, whoever writes it.
+std::mutex& meshWriteMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// index.json is read, merged and rewritten whole: one merge at a time in this process.
+std::mutex& indexMergeMutex() {
+  static std::mutex m;
+  return m;
+}
+
+void sortIndexEntries(std::vector<json>& all) {
+  std::stable_sort(all.begin(), all.end(), [](const json& a, const json& b) {
+    int sa = splitOrder(a.value("split", "")), sb = splitOrder(b.value("split", ""));
+    if (sa != sb) return sa < sb;
+    return a.value("name", "") < b.value("name", "");
+  });
+}
+
 }  // namespace
 
 std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const InstanceCounts& counts,
@@ -108,7 +129,7 @@ std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const
 
   std::vector<json> records(ids.size());
   std::atomic<size_t> next{0};
-  std::mutex mutex, meshWriteMutex;
+  std::mutex mutex;
   int done = 0;
   std::exception_ptr failure;
   auto worker = [&] {
@@ -116,9 +137,7 @@ std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const
       try {
         const ShapeInstance s = generateInstance(ids[i], options.mesh);
         {
-          // OpenMesh's writers are process-wide singletons (and core/io quiets its global log
-          // streams while writing): one mesh file at a time.
-          std::lock_guard<std::mutex> lock(meshWriteMutex);
+          std::lock_guard<std::mutex> lock(meshWriteMutex());
           writeTriangleMesh(splitDir / (ids[i].name + ".ply"), s.mesh);
         }
         const fs::path samplesFile = splitDir / (ids[i].name + ".sdf");
@@ -148,6 +167,7 @@ std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const
 
   // Merge: keep the other splits' entries, replace this one's, order by split then name.
   const fs::path indexFile = instancesDir / "index.json";
+  std::lock_guard<std::mutex> indexLock(indexMergeMutex());
   std::vector<json> all;
   if (fs::exists(indexFile)) {
     const json old = readIndexJson(indexFile);
@@ -155,14 +175,55 @@ std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const
       if (r.value("split", "") != splitName(split)) all.push_back(r);
   }
   all.insert(all.end(), records.begin(), records.end());
-  std::stable_sort(all.begin(), all.end(), [](const json& a, const json& b) {
-    int sa = splitOrder(a.value("split", "")), sb = splitOrder(b.value("split", ""));
-    if (sa != sb) return sa < sb;
-    return a.value("name", "") < b.value("name", "");
-  });
+  sortIndexEntries(all);
   json index = {{"format", "dtf-instances-1"}, {"instances", all}};
   writeBytesAtomically(indexFile, index.dump(1) + "\n");
   return ids;
+}
+
+void writeMeshInstance(const fs::path& dir, Split split, const PreparedInstance& instance) {
+  const std::string& name = instance.name;
+  if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos)
+    throw InputError("instance '" + name + "'", "not a plain file name");
+  if (instance.canonicalMesh.empty()) throw InputError("instance " + name, "has no triangles");
+  if (instance.samples.points.empty() || instance.samples.points.size() != instance.samples.sdf.size())
+    throw InputError("instance " + name, "has no SDF samples (or a distance count unlike the point count)");
+  const fs::path instancesDir = dir / "instances";
+  const fs::path splitDir = instancesDir / splitName(split);
+  std::error_code ec;
+  fs::create_directories(splitDir, ec);
+  if (ec) throw InputError(splitDir.string(), "cannot create folder: " + ec.message());
+  {
+    std::lock_guard<std::mutex> lock(meshWriteMutex());
+    writeTriangleMesh(splitDir / (name + ".ply"), instance.canonicalMesh);
+  }
+  writeSdfSamples(splitDir / (name + ".sdf"), instance.samples);
+
+  const json record = {{"name", name},
+                       {"category", categoryName(instance.category)},
+                       {"class_id", categoryId(instance.category)},
+                       {"split", splitName(split)},
+                       {"seed", 0},
+                       {"source", "mesh"},
+                       {"metric_size", {instance.metricSize.x(), instance.metricSize.y(), instance.metricSize.z()}},
+                       {"metric_scale", instance.metricScale},
+                       {"canonical_extents",
+                        {instance.canonicalExtents.x(), instance.canonicalExtents.y(), instance.canonicalExtents.z()}},
+                       {"parts", json::array()},
+                       {"mesh", splitName(split) + "/" + name + ".ply"},
+                       {"samples", splitName(split) + "/" + name + ".sdf"}};
+  const fs::path indexFile = instancesDir / "index.json";
+  std::lock_guard<std::mutex> lock(indexMergeMutex());
+  std::vector<json> all;
+  if (fs::exists(indexFile)) {
+    const json old = readIndexJson(indexFile);
+    for (const auto& r : old["instances"])
+      if (r.value("name", "") != name) all.push_back(r);
+  }
+  all.push_back(record);
+  sortIndexEntries(all);
+  json index = {{"format", "dtf-instances-1"}, {"instances", all}};
+  writeBytesAtomically(indexFile, index.dump(1) + "\n");
 }
 
 std::vector<InstanceRecord> readInstanceIndex(const fs::path& dir) {
@@ -183,9 +244,14 @@ std::vector<InstanceRecord> readInstanceIndex(const fs::path& dir) {
       if (!s) throw InputError(where, "unknown split '" + r.at("split").get<std::string>() + "'");
       rec.split = *s;
       rec.seed = r.at("seed").get<uint64_t>();
-      for (const auto& range : shapeParamRanges(rec.category)) {
-        if (!r.at("params").contains(range.name)) throw InputError(where, "missing parameter '" + range.name + "'");
-        rec.params.emplace_back(range.name, r.at("params").at(range.name).get<double>());
+      rec.source = r.value("source", std::string("procedural"));
+      if (rec.source == "procedural") {
+        for (const auto& range : shapeParamRanges(rec.category)) {
+          if (!r.at("params").contains(range.name)) throw InputError(where, "missing parameter '" + range.name + "'");
+          rec.params.emplace_back(range.name, r.at("params").at(range.name).get<double>());
+        }
+      } else if (rec.source != "mesh") {
+        throw InputError(where, "unknown source '" + rec.source + "' (procedural, mesh)");
       }
       const auto& size = r.at("metric_size");
       if (!size.is_array() || size.size() != 3) throw InputError(where, "metric_size must have 3 numbers");

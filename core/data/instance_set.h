@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/common/category.h"
+#include "core/data/prepared_instance.h"
 #include "core/data/sdf_sampling.h"
 #include "core/data/shape_instance.h"
 
@@ -80,15 +81,23 @@ struct InstanceRecord {
   Category category;
   Split split;
   uint64_t seed;
-  ShapeParams params;
+  ShapeParams params;                 // empty for a mesh instance (source "mesh")
+  std::string source = "procedural";  // "procedural" (made from params) or "mesh" (writeMeshInstance)
   Eigen::Vector3d metricSize;
   double metricScale;
   std::filesystem::path meshFile;     // absolute (dir / instances / split / name.ply)
   std::filesystem::path samplesFile;  // likewise .sdf
 };
 
+// Writes DIR/instances/<split>/<name>.ply and .sdf, and merges the record into index.json
+// (replacing an entry of the same name; source "mesh", no params, seed 0). Thread-safe within a
+// process: the index.json merge runs under a process-wide lock. Throws InputError naming the file when a write fails, or
+// naming the instance when its name is not a plain file name or its samples are empty.
+void writeMeshInstance(const std::filesystem::path& dir, Split split, const PreparedInstance& instance);
+
 // Reads DIR/instances/index.json. Throws InputError naming the file (and entry) when it is
-// missing or malformed.
+// missing or malformed. An entry without "source" is procedural and must have every parameter;
+// one with "source": "mesh" has none (params empty).
 std::vector<InstanceRecord> readInstanceIndex(const std::filesystem::path& dir);
 
 }  // namespace dtf

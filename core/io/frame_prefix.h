@@ -5,8 +5,8 @@
 
 namespace dtf {
 
-// `argument` with a frame file's suffix (_color.png, _depth.png, _mask.png, _coord.png,
-// _meta.txt, _gt.json) taken off; any other argument unchanged.
+// `argument` with a frame file's suffix (_color.png, _color.jpg, _color.jpeg, _depth.png,
+// _mask.png, _coord.png, _meta.txt, _gt.json) taken off; any other argument unchanged.
 std::string framePrefixOf(const std::string& argument);
 
 }  // namespace dtf

@@ -11,7 +11,8 @@ namespace dtf {
 std::vector<std::string> frameWarnings(const RgbdFrame& frame) {
   std::vector<std::string> out;
   const std::string at = frame.prefix + ": ";
-  if (frame.intrinsicsSource.kind != IntrinsicsSource::Kind::File)
+  if (frame.intrinsicsSource.kind == IntrinsicsSource::Kind::Camera25Default ||
+      frame.intrinsicsSource.kind == IntrinsicsSource::Kind::Real275Default)
     out.push_back(at + "intrinsics are the " + frame.intrinsicsSource.describe());
   if (frame.colorFileChannels == 1)
     out.push_back(at + "colour image is greyscale (1 channel); the detector was trained on colour and may miss objects");
@@ -43,7 +44,8 @@ std::vector<std::string> frameWarnings(const RgbdFrame& frame) {
 
 void requireDepthReadings(const RgbdFrame& frame) {
   if (frame.depthMm.empty() || cv::countNonZero(frame.depthMm) > 0) return;
-  throw InputError(frame.prefix + "_depth.png", frame.saturatedDepthPixels > 0
+  const std::string depthFile = frame.depthFile.empty() ? frame.prefix + "_depth.png" : frame.depthFile;
+  throw InputError(depthFile, frame.saturatedDepthPixels > 0
                                                     ? "every pixel holds 65535 (the 16-bit maximum, no reading): no object can be located"
                                                     : "depth is 0 (no reading) at every pixel: no object can be located");
 }

@@ -17,6 +17,7 @@ std::string IntrinsicsSource::describe() const {
     case Kind::File: return "file " + file.string();
     case Kind::Camera25Default: return "CAMERA25 default (no intrinsics.json; 3-channel depth)";
     case Kind::Real275Default: return "REAL275 default (no intrinsics.json; 16-bit depth)";
+    case Kind::CommandLine: return "--intrinsics fx,fy,cx,cy given on the command line";
   }
   return "";
 }

@@ -10,7 +10,7 @@ namespace dtf {
 
 // Where a frame's intrinsics came from, so that tools can say it (a wrong camera is a silent error).
 struct IntrinsicsSource {
-  enum class Kind { File, Camera25Default, Real275Default };
+  enum class Kind { File, Camera25Default, Real275Default, CommandLine };
   Kind kind = Kind::File;
   std::filesystem::path file;  // the intrinsics.json used, when kind == File
 

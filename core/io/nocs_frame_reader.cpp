@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <set>
 #include <opencv2/imgproc.hpp>
 
@@ -69,7 +70,15 @@ void checkMaskAgainstMeta(RgbdFrame& frame, const std::string& maskFile, const s
     if (!present[e.instanceId]) frame.instancesWithoutPixels.push_back(e.instanceId);
 }
 
-void resolveIntrinsics(RgbdFrame& frame, const std::string& depthFile, DepthEncoding encoding) {
+void resolveIntrinsics(RgbdFrame& frame, const std::string& depthFile, DepthEncoding encoding,
+                       const std::optional<std::array<double, 4>>& pinhole) {
+  if (pinhole) {
+    const auto& [fx, fy, cx, cy] = *pinhole;
+    frame.intrinsics = {fx, fy, cx, cy, frame.colorBgr.cols, frame.colorBgr.rows};
+    frame.intrinsicsSource = {IntrinsicsSource::Kind::CommandLine, {}};
+    validateIntrinsics(frame.intrinsics, "--intrinsics");
+    return;
+  }
   fs::path folder = fs::path(frame.prefix).parent_path();
   fs::path file = findIntrinsicsFile(folder);
   if (!file.empty()) {
@@ -90,7 +99,47 @@ void resolveIntrinsics(RgbdFrame& frame, const std::string& depthFile, DepthEnco
                                     ", not the 640x480 of the NOCS default cameras: write an intrinsics.json "
                                     "{\"fx\", \"fy\", \"cx\", \"cy\", \"width\", \"height\"}");
 }
+// Stored units -> millimetres. 65535 ("no reading") was taken out before, so it cannot become a
+// distance; a reading that does not fit 16 bits after the conversion is out of range, a hole too.
+void convertDepthUnits(cv::Mat& depthMm, double unitsPerMetre) {
+  if (unitsPerMetre == 1000) return;
+  cv::Mat scaled;
+  depthMm.convertTo(scaled, CV_32F, 1000.0 / unitsPerMetre);
+  cv::Mat out;
+  scaled.convertTo(out, CV_16U);  // rounds to nearest, saturates at 65535
+  out.setTo(0, scaled >= 65534.5f);
+  depthMm = out;
+}
+
+bool fileIsThere(const std::string& file) {
+  std::error_code ec;
+  // A broken link counts: it is meant to be there, and reading it says what is wrong.
+  return fs::exists(fs::symlink_status(file, ec));
+}
+
+// With Auto: whether the frame has annotations to read; one of mask and meta without the other is
+// an error naming the missing one.
+bool hasAnnotations(const std::string& maskFile, const std::string& metaFile) {
+  const bool mask = fileIsThere(maskFile), meta = fileIsThere(metaFile);
+  if (mask && !meta)
+    throw InputError(metaFile, "file not found (" + fs::path(maskFile).filename().string() +
+                                   " is there: a mask needs its meta.txt; remove the mask to read the frame "
+                                   "without annotations)");
+  if (meta && !mask)
+    throw InputError(maskFile, "file not found (" + fs::path(metaFile).filename().string() +
+                                   " is there: meta.txt needs its mask; remove the meta.txt to read the frame "
+                                   "without annotations)");
+  return mask;
+}
 }  // namespace
+
+std::string colorFileOf(const std::string& prefix) {
+  const std::string png = prefix + "_color.png";
+  if (fileIsThere(png)) return png;
+  for (const char* ext : {"_color.jpg", "_color.jpeg"})
+    if (fileIsThere(prefix + ext)) return prefix + ext;
+  return png;
+}
 
 RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& options) {
   std::error_code ec;
@@ -99,10 +148,19 @@ RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& optio
                              "DIR/NNNN_depth.png, ...)");
   RgbdFrame frame;
   frame.prefix = prefix;
-  const std::string colorFile = prefix + "_color.png", depthFile = prefix + "_depth.png",
+  if (options.colorFile.empty() != options.depthFile.empty())
+    throw InputError(options.colorFile.empty() ? options.depthFile : options.colorFile,
+                     "a colour file and a depth file are named together (--color FILE --depth FILE), or neither");
+  if (!(std::isfinite(options.depthUnitsPerMetre) && options.depthUnitsPerMetre > 0))
+    throw InputError("--depth-scale", "must be a positive number of depth units per metre (1000: millimetres), got " +
+                                          std::to_string(options.depthUnitsPerMetre));
+  const std::string colorFile = options.colorFile.empty() ? colorFileOf(prefix) : options.colorFile,
+                    depthFile = options.depthFile.empty() ? prefix + "_depth.png" : options.depthFile,
                     maskFile = prefix + "_mask.png", coordFile = prefix + "_coord.png",
                     metaFile = prefix + "_meta.txt", gtFile = prefix + "_gt.json";
 
+  frame.colorFile = colorFile;
+  frame.depthFile = depthFile;
   frame.colorBgr = readColor(colorFile, &frame.colorFileChannels);
   ImageFormat depthFormat = ImageFormat::Other;
   cv::Mat rawDepth = readImageFile(depthFile, &depthFormat);
@@ -116,9 +174,11 @@ RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& optio
   const cv::Mat saturated = frame.depthMm == 65535;
   frame.saturatedDepthPixels = cv::countNonZero(saturated);
   frame.depthMm.setTo(0, saturated);
+  convertDepthUnits(frame.depthMm, options.depthUnitsPerMetre);
   requireSameSize(frame.colorBgr, frame.depthMm, colorFile, depthFile);
-  resolveIntrinsics(frame, depthFile, encoding);
-  if (!options.annotations) return frame;
+  resolveIntrinsics(frame, depthFile, encoding, options.pinhole);
+  if (options.annotations == FrameAnnotations::None) return frame;
+  if (options.annotations == FrameAnnotations::Auto && !hasAnnotations(maskFile, metaFile)) return frame;
 
   frame.mask = readMask(maskFile);
   requireSameSize(frame.colorBgr, frame.mask, colorFile, maskFile);
@@ -149,7 +209,6 @@ RgbdFrame readNocsFrame(const std::string& prefix, const FrameReadOptions& optio
 std::vector<std::string> listNocsFrames(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "not a folder");
-  const std::string suffix = "_color.png";
   const std::string depthSuffix = "_depth.png";
   auto endsWith = [](const std::string& name, const std::string& end) {
     return name.size() > end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
@@ -157,12 +216,14 @@ std::vector<std::string> listNocsFrames(const fs::path& dir) {
   std::vector<std::string> prefixes, depthPrefixes;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     std::string name = entry.path().filename().string();
-    if (endsWith(name, suffix)) prefixes.push_back((dir / name.substr(0, name.size() - suffix.size())).string());
+    for (const std::string suffix : {"_color.png", "_color.jpg", "_color.jpeg"})
+      if (endsWith(name, suffix)) prefixes.push_back((dir / name.substr(0, name.size() - suffix.size())).string());
     if (endsWith(name, depthSuffix))
       depthPrefixes.push_back((dir / name.substr(0, name.size() - depthSuffix.size())).string());
   }
   if (ec) throw InputError(dir.string(), "cannot list the folder: " + ec.message());
   std::sort(prefixes.begin(), prefixes.end());
+  prefixes.erase(std::unique(prefixes.begin(), prefixes.end()), prefixes.end());  // NNNN_color.png and .jpg
   // A frame whose colour image is missing would otherwise drop out of a data set without a word.
   for (const std::string& p : depthPrefixes)
     if (!std::binary_search(prefixes.begin(), prefixes.end(), p))

@@ -14,6 +14,9 @@ namespace dtf {
 
 struct RgbdFrame {
   std::string prefix;              // "DIR/NNNN": every file is prefix + "_color.png" etc.
+  // The colour and depth images read: prefix + "_color.png" (or .jpg) and "_depth.png", or the
+  // files named on the command line (--color, --depth). Empty for a frame not read from files.
+  std::string colorFile, depthFile;
   cv::Mat colorBgr;                // CV_8UC3
   cv::Mat depthMm;                 // CV_16UC1, millimetres, 0 = no reading
   cv::Mat mask;                    // CV_8UC1 instance ids, 255 = background; empty when not read

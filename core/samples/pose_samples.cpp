@@ -26,6 +26,7 @@ std::vector<PoseTrainingSample> loadSceneSamples(const std::filesystem::path& da
     if (static_cast<int>(points.size()) <= maxPoints) return;
     std::shuffle(points.begin(), points.end(), rng);
     points.resize(maxPoints);
+    points.shrink_to_fit();  // the back-projection's capacity is several times maxPoints
   };
   for (const std::string& prefix : prefixes) {
     RgbdFrame frame = readNocsFrame(prefix);

@@ -1,6 +1,7 @@
 #include "nets/classifier/trainer.h"
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -37,6 +38,20 @@ std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vec
   std::uniform_int_distribution<size_t> pick(0, all.size() - 1);
   return spoilLikeADetectorMask(s.points, all[pick(rng)].points, aug, rng);
 }
+
+// The training clouds by index, held in memory or read from their frames when fetched.
+struct TrainClouds {
+  size_t size = 0;
+  std::function<Category(size_t)> category;
+  std::function<bool(size_t)> hasPoints;
+  std::function<std::shared_ptr<const PoseTrainingSample>(size_t)> fetch;
+};
+
+PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const TrainClouds& train,
+                                      const std::vector<PoseTrainingSample>& validation,
+                                      const std::filesystem::path& outDir, torch::Device device, bool resume,
+                                      std::ostream& progress, const nlohmann::json& provenance,
+                                      const std::function<void(int64_t)>& onStep);
 }  // namespace
 
 void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png) {
@@ -103,12 +118,40 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress, const nlohmann::json& provenance,
                                                    const std::function<void(int64_t)>& onStep) {
+  TrainClouds clouds;
+  clouds.size = train.size();
+  clouds.category = [&train](size_t i) { return train[i].category; };
+  clouds.hasPoints = [&train](size_t i) { return !train[i].points.empty(); };
+  clouds.fetch = [&train](size_t i) { return std::shared_ptr<const PoseTrainingSample>(std::shared_ptr<void>(), &train.at(i)); };
+  return trainOn(config, clouds, validation, outDir, device, resume, progress, provenance, onStep);
+}
+
+PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config, const SceneSampleIndex& train,
+                                                   const std::vector<PoseTrainingSample>& validation,
+                                                   const std::filesystem::path& outDir, torch::Device device,
+                                                   bool resume, std::ostream& progress, const nlohmann::json& provenance,
+                                                   const std::function<void(int64_t)>& onStep) {
+  TrainClouds clouds;
+  clouds.size = train.size();
+  clouds.category = [&train](size_t i) { return train.category(i); };
+  clouds.hasPoints = [&train](size_t i) { return train.pointCount(i) > 0; };
+  clouds.fetch = [&train](size_t i) { return std::make_shared<const PoseTrainingSample>(train.load({i}).front()); };
+  return trainOn(config, clouds, validation, outDir, device, resume, progress, provenance, onStep);
+}
+
+namespace {
+
+PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const TrainClouds& train,
+                                      const std::vector<PoseTrainingSample>& validation,
+                                      const std::filesystem::path& outDir, torch::Device device, bool resume,
+                                      std::ostream& progress, const nlohmann::json& provenance,
+                                      const std::function<void(int64_t)>& onStep) {
   const PointClassifierTraining& opt = config.training;
   const int classes = config.classes();
   std::array<std::vector<size_t>, 7> byClass;
-  for (size_t i = 0; i < train.size(); ++i)
-    if (pointClassIndex(train[i].category) < classes && !train[i].points.empty())
-      byClass[static_cast<size_t>(pointClassIndex(train[i].category))].push_back(i);
+  for (size_t i = 0; i < train.size; ++i)
+    if (pointClassIndex(train.category(i)) < classes && train.hasPoints(i))
+      byClass[static_cast<size_t>(pointClassIndex(train.category(i)))].push_back(i);
   for (int c = 0; c < classes; ++c)
     if (byClass[static_cast<size_t>(c)].empty())
       throw InputError(outDir.string(), "no training cloud of class " + pointClassName(c) + ": a balanced batch needs all " +
@@ -146,9 +189,11 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
     for (int64_t b = 0; b < opt.batch; ++b) {
       const int c = pickCategory(rng);
       const auto& pool = byClass[static_cast<size_t>(c)];
-      const PoseTrainingSample& s = train[pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)]];
-      auto cloud = spoiled(s, train, config.augmentation, rng);
-      clouds.push_back(resamplePoints(cloud.empty() ? s.points : cloud, config.points, rng));
+      const auto s = train.fetch(pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)]);
+      // The draws of spoiled(): the neighbour first, then the spoiling.
+      const auto neighbour = train.fetch(std::uniform_int_distribution<size_t>(0, train.size - 1)(rng));
+      auto cloud = spoilLikeADetectorMask(s->points, neighbour->points, config.augmentation, rng);
+      clouds.push_back(resamplePoints(cloud.empty() ? s->points : cloud, config.points, rng));
       labels.push_back(c);
     }
     torch::Tensor target = torch::tensor(labels, torch::kLong).to(device);
@@ -170,7 +215,7 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
   nlohmann::json training = provenance.is_object() ? provenance : nlohmann::json::object();
   training["steps"] = opt.steps;
   training["seconds"] = result.seconds;
-  training["train_clouds"] = train.size();
+  training["train_clouds"] = train.size;
   training["threads"] = torch::get_num_threads();
   if (!validation.empty()) training["validation"] = result.validation.toJson();
   savePointClassifier(net, outDir, training);
@@ -178,5 +223,7 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
   if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);
   return result;
 }
+
+}  // namespace
 
 }  // namespace dtf::nets

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/samples/pose_sample.h"
+#include "core/samples/scene_sample_index.h"
 #include "nets/classifier/network.h"
 
 namespace dtf::nets {
@@ -52,6 +53,14 @@ void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const st
 // loss turns NaN.
 PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
                                                    const std::vector<PoseTrainingSample>& train,
+                                                   const std::vector<PoseTrainingSample>& validation,
+                                                   const std::filesystem::path& outDir, torch::Device device,
+                                                   bool resume, std::ostream& progress,
+                                                   const nlohmann::json& provenance = nullptr,
+                                                   const std::function<void(int64_t)>& onStep = nullptr);
+// The same with the training clouds read from their frames as the batches draw them (the index's
+// samples, so the same training as with them in memory).
+PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config, const SceneSampleIndex& train,
                                                    const std::vector<PoseTrainingSample>& validation,
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress,

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/samples/field_shapes.h"
 #include "nets/field/code_inference.h"
 #include "nets/field/model_io.h"
 
@@ -39,12 +40,13 @@ FieldCodeTable referenceCodesForSplit(const std::filesystem::path& fieldDir, con
   nlohmann::json cache = {{"codes", nlohmann::json::object()}};
   for (const auto& [name, v] : table.codes)
     if (model.instanceIndex(name) < 0) cache["codes"][name] = v;
+  const std::map<std::string, Category> indexed = instancesCategories(dataDir);
   for (size_t i = 0; i < missing.size(); ++i) {
     const std::string name = missing[i].stem().string();
-    const auto cut = name.rfind('_');
-    auto category = categoryFromName(cut == std::string::npos ? name : name.substr(0, cut));
-    if (!category) throw InputError(missing[i].string(), "the name does not start with a category");
-    CodeFitResult fit = fitCode(model, *category, FitTarget::DeformationCode,
+    const auto known = indexed.find(name);
+    const Category category =
+        known != indexed.end() ? known->second : categoryOfInstanceName(name, missing[i].string());
+    CodeFitResult fit = fitCode(model, category, FitTarget::DeformationCode,
                                 fitDataFromSdfSamples(readSdfSamples(missing[i])), device);
     table.codes[name] = fit.code.deformCode;
     cache["codes"][name] = fit.code.deformCode;

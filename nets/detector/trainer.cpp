@@ -132,7 +132,13 @@ void loadDetectorWeights(DetectorNet& net, const std::filesystem::path& file, to
 
 DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<DetectorFrame>& frames,
                                      const DetectorConfig& config, const DetectorTrainingOptions& options) {
-  if (frames.empty()) throw std::invalid_argument("trainDetector: no frames");
+  InMemoryFrameSource source(frames);
+  return trainDetector(net, source, config, options);
+}
+
+DetectorTrainingReport trainDetector(DetectorNet& net, DetectorFrameSource& frames, const DetectorConfig& config,
+                                     const DetectorTrainingOptions& options) {
+  if (frames.size() == 0) throw std::invalid_argument("trainDetector: no frames");
   net->to(options.device);
   net->train();
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learningRate));
@@ -189,13 +195,27 @@ DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<Detecto
     spec.onStep = [&](const StepReport& s) {
       options.onStep(static_cast<int>(s.done), config.steps, s.latest ? toDetectorRow(*s.latest) : DetectorLogRow{});
     };
+  // Seeded per step, so that a resumed run draws the batches the uninterrupted one would have; the
+  // frames are the step's first draws, so the next step's can be known (and prefetched) ahead.
+  auto stepRng = [&config](int64_t step) {
+    return std::mt19937(static_cast<uint32_t>(config.seed) * 7919u + static_cast<uint32_t>(step));
+  };
+  auto drawFrames = [&config, n = frames.size()](std::mt19937& rng) {
+    std::uniform_int_distribution<size_t> pick(0, n - 1);
+    std::vector<size_t> indices;
+    for (int b = 0; b < config.batchSize; ++b) indices.push_back(pick(rng));
+    return indices;
+  };
   TrainingLoop loop(optimizer, std::move(spec));
   const TrainingLoopResult run = loop.run([&](const StepContext& context) {
-    // Seeded per step, so that a resumed run draws the batches the uninterrupted one would have.
-    std::mt19937 rng(static_cast<uint32_t>(config.seed) * 7919u + static_cast<uint32_t>(context.step));
-    std::uniform_int_distribution<size_t> pick(0, frames.size() - 1);
+    std::mt19937 rng = stepRng(context.step);
+    const auto held = frames.frames(drawFrames(rng));
+    if (context.step + 1 < config.steps) {
+      std::mt19937 next = stepRng(context.step + 1);
+      frames.prefetch(drawFrames(next));
+    }
     std::vector<const DetectorFrame*> batchFrames;
-    for (int b = 0; b < config.batchSize; ++b) batchFrames.push_back(&frames[pick(rng)]);
+    for (const auto& f : held) batchFrames.push_back(f.get());
     DetectorBatch batch = makeDetectorBatch(batchFrames, config, &rng, options.device);
     DetectorOutput out = net->forward(batch.color, batch.depth);
     DetectorLosses l = detectorLosses(out, batch.heatmap, batch.codes, batch.codeWeight, batch.segmentation, config);

@@ -13,6 +13,7 @@
 
 #include "nets/detector/config.h"
 #include "nets/detector/dataset.h"
+#include "nets/detector/frame_source.h"
 #include "nets/detector/network.h"
 
 namespace dtf::nets {
@@ -47,6 +48,10 @@ struct DetectorTrainingReport {
 // progress, with a checkpoint, when trainingInterruptRequested() (core/training/interrupt.h).
 DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<DetectorFrame>& frames,
                                      const DetectorConfig& config, const DetectorTrainingOptions& options);
+// The same from any frame source: the batches (and so the losses and weights) depend only on the
+// source's size and its frames, not on whether they are held in memory or streamed.
+DetectorTrainingReport trainDetector(DetectorNet& net, DetectorFrameSource& frames, const DetectorConfig& config,
+                                     const DetectorTrainingOptions& options);
 
 // CSV "step,total,heatmap,code,seg,learning_rate,images_per_second", atomic write; and its reader
 // (for resuming). Throws InputError naming the file on a malformed line.

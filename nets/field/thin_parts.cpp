@@ -43,6 +43,9 @@ std::vector<ThinPartsInstance> loadThinPartsInstances(const std::filesystem::pat
   std::map<Category, int> perCategory;
   for (const InstanceRecord& r : readInstanceIndex(data)) {
     if (r.split != *wanted) continue;
+    // The thin-part truth is the generator's analytic SDF and parts, which a mesh instance
+    // (a NOCS model, a scan) does not have.
+    if (r.source != "procedural" || r.params.empty()) continue;
     if (maxPerCategory > 0 && perCategory[r.category] >= maxPerCategory) continue;
     ++perCategory[r.category];
     ThinPartsInstance i;
@@ -55,7 +58,7 @@ std::vector<ThinPartsInstance> loadThinPartsInstances(const std::filesystem::pat
     i.metricScale = r.metricScale;
     out.push_back(std::move(i));
   }
-  if (out.empty()) throw InputError((data / "instances" / "index.json").string(), "has no instance of split '" + split + "'");
+  if (out.empty()) throw InputError((data / "instances" / "index.json").string(), "has no procedural instance (one with shape parameters) of split '" + split + "'");
   return out;
 }
 

@@ -43,8 +43,9 @@ struct ThinPartsInstance {
   double metricScale = 1;
 };
 
-// The instances of `split` in data/instances/index.json, at most maxPerCategory per category
-// (0: all). Throws InputError naming the file when the index or an instance file is bad.
+// The procedural instances of `split` in data/instances/index.json (mesh instances, which have no
+// analytic truth, are skipped), at most maxPerCategory per category (0: all). Throws InputError
+// naming the file when the index or an instance file is bad, or when the split has none.
 std::vector<ThinPartsInstance> loadThinPartsInstances(const std::filesystem::path& data, const std::string& split,
                                                       int maxPerCategory = 0);
 

@@ -47,8 +47,10 @@ nlohmann::json PipelineEvaluation::toJson() const {
   }
   auto [m, s] = meanStd(categoryMeans);  // mean +- std over the categories, as the paper's Table 2
   auto msPerFrame = [&](double total) { return frames > 0 ? total / frames : 0.0; };
-  return {{"exact", metricsToJson(exact)},
-          {"nocs", metricsToJson(nocs)},
+  // Unscored, the metrics would read as zeros of a bad model: null says there was nothing to score.
+  return {{"scored", scored},
+          {"exact", scored ? nlohmann::json(metricsToJson(exact)) : nlohmann::json(nullptr)},
+          {"nocs", scored ? nlohmann::json(metricsToJson(nocs)) : nlohmann::json(nullptr)},
           {"chamfer_x1e3", {{"mean", categoryMeans.empty() ? nlohmann::json(nullptr) : nlohmann::json(m)},
                             {"std", categoryMeans.empty() ? nlohmann::json(nullptr) : nlohmann::json(s)},
                             {"per_category", perCat},
@@ -75,7 +77,13 @@ nlohmann::json PipelineEvaluation::toJson() const {
 std::string PipelineEvaluation::table() const {
   std::ostringstream s;
   s << std::fixed << std::setprecision(1);
+  if (!scored) {
+    size_t objects = 0;
+    for (const EvalFrame& f : predictions) objects += f.objects.size();
+    s << "no ground truth: " << objects << " object(s) predicted, nothing scored\n";
+  }
   for (const auto* m : {&exact, &nocs}) {
+    if (!scored) break;
     s << (m == &exact ? "IoU: exact oriented boxes\n" : "IoU: as the NOCS code computes it\n");
     s << std::left << std::setw(10) << "category" << std::right;
     for (const char* h : {"IoU25", "IoU50", "IoU75", "5/2", "5/5", "10/2", "10/5", "10/10", "CDx1e3"}) s << std::setw(8) << h;
@@ -112,7 +120,7 @@ void writePipelineObjects(const std::filesystem::path& dir, const PipelineEvalua
       if (!d.heatmapScores.empty()) o["heatmap_scores"] = d.heatmapScores;
       if (d.pointProbabilities) o["point_probabilities"] = *d.pointProbabilities;
     }
-  writeEvalFile(dir / "gt.json", ev.truths, EvalFileKind::GroundTruth);
+  if (ev.scored) writeEvalFile(dir / "gt.json", ev.truths, EvalFileKind::GroundTruth);
   writeBytesAtomically(dir / "pred.json", pred.dump(1) + "\n");
 }
 
@@ -124,11 +132,13 @@ PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, 
   PipelineOptions po = o.pipeline;
   po.meshes = o.chamfer;
   PipelineEvaluation ev;
+  ev.scored = o.groundTruth;
+  const FrameReadOptions read{o.groundTruth ? FrameAnnotations::Required : FrameAnnotations::Auto};
   std::vector<EvalFrame>& truths = ev.truths;
   std::vector<EvalFrame>& predictions = ev.predictions;
   std::map<std::string, std::vector<Eigen::Vector3f>> truthPoints;  // cached per instance
   for (size_t f = 0; f < prefixes.size(); ++f) {
-    RgbdFrame frame = readNocsFrame(prefixes[f]);
+    RgbdFrame frame = readNocsFrame(prefixes[f], read);
     const std::string id = std::filesystem::path(prefixes[f]).filename().string();
     EvalFrame truth{id, {}}, pred{id, {}};
     if (frame.gt)
@@ -178,8 +188,10 @@ PipelineEvaluation evaluatePipeline(DetectorModel* detector, PoseNetwork& pose, 
     ++ev.frames;
     if (progress) progress(static_cast<int>(f + 1), static_cast<int>(prefixes.size()));
   }
-  ev.exact = evaluateNocs(truths, predictions, IouMode::Exact);
-  ev.nocs = evaluateNocs(truths, predictions, IouMode::Nocs);
+  if (ev.scored) {
+    ev.exact = evaluateNocs(truths, predictions, IouMode::Exact);
+    ev.nocs = evaluateNocs(truths, predictions, IouMode::Nocs);
+  }
   return ev;
 }
 

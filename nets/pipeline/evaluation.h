@@ -24,6 +24,9 @@ struct PipelineEvalOptions {
   int chamferPoints = 1024;
   double minMaskIou = 0.3;  // a detection is "the" reconstruction of a truth above this mask IoU
   int maxFrames = 0;        // 0 = all
+  // false: frames without ground truth (a user's captures): their predictions only, nothing
+  // scored (the frames are read with whatever annotations they have).
+  bool groundTruth = true;
 };
 
 // What the pipeline knew of a prediction beyond the metrics' fields.
@@ -36,6 +39,7 @@ struct PredictionDetail {
 
 struct PipelineEvaluation {
   int frames = 0;
+  bool scored = true;  // false: predictions only (PipelineEvalOptions::groundTruth), exact and nocs empty
   NocsMetrics exact, nocs;
   // The objects the metrics were computed on, per frame; details[f][i] is predictions[f].objects[i]'s.
   std::vector<EvalFrame> truths, predictions;
@@ -53,7 +57,7 @@ struct PipelineEvaluation {
 
 // DIR/gt.json and DIR/pred.json in the format of `dtf metrics` (core/eval/eval_file.h), so that
 // `dtf metrics --gt DIR/gt.json --pred DIR/pred.json --iou nocs` gives the report's numbers again
-// and the objects can be studied one by one. Each predicted object also carries
+// and the objects can be studied one by one. Unscored (no ground truth): pred.json only. Each predicted object also carries
 // "detected_category", "points", "heatmap_scores" and, when the classifier ran, "point_probabilities" (kCategories
 // order), which `dtf metrics` ignores. Both files are written atomically.
 void writePipelineObjects(const std::filesystem::path& dir, const PipelineEvaluation& evaluation);

@@ -69,7 +69,8 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
                                     const std::function<void(int64_t)>& onStep) {
   const PoseConfig& config = in.config;
   const PoseTrainingOptions& opt = config.training;
-  if (in.sceneSamples.empty() && in.viewSamples.empty()) throw InputError(outDir.string(), "no training samples");
+  const size_t sceneCount = in.sceneIndex ? in.sceneIndex->size() : in.sceneSamples.size();
+  if (sceneCount == 0 && in.viewSamples.empty()) throw InputError(outDir.string(), "no training samples");
   std::filesystem::create_directories(outDir);
   torch::manual_seed(opt.seed);
   PoseNetwork net(config, in.field ? in.field->templateCodeDim() : 0, in.field ? in.field->deformationCodeDim() : 0);
@@ -82,9 +83,9 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
 
   // Viewpoint-sampled clouds make up viewFraction of each batch when the strategy is on.
   const bool views = config.strategies.viewpointSampling && !in.viewSamples.empty();
-  const bool scenes = !in.sceneSamples.empty();
+  const bool scenes = sceneCount > 0;
   const int64_t viewPerBatch = !scenes ? opt.batch : views ? std::llround(opt.batch * opt.viewFraction) : 0;
-  std::uniform_int_distribution<size_t> pickScene(0, scenes ? in.sceneSamples.size() - 1 : 0);
+  std::uniform_int_distribution<size_t> pickScene(0, scenes ? sceneCount - 1 : 0);
   std::uniform_int_distribution<size_t> pickView(0, views ? in.viewSamples.size() - 1 : 0);
 
   TrainingLoopSpec spec =
@@ -106,8 +107,22 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   const TrainingLoopResult run = loop.run([&](const StepContext& context) {
     std::mt19937 rng = seedStepGenerators(opt.seed, context.step);
     std::vector<const PoseTrainingSample*> batch;
-    for (int64_t i = 0; i < opt.batch; ++i)
-      batch.push_back(i < viewPerBatch ? &in.viewSamples[pickView(rng)] : &in.sceneSamples[pickScene(rng)]);
+    std::vector<size_t> streamedPicks, streamedSlots;
+    for (int64_t i = 0; i < opt.batch; ++i) {
+      if (i < viewPerBatch) {
+        batch.push_back(&in.viewSamples[pickView(rng)]);
+      } else if (in.sceneIndex) {
+        streamedPicks.push_back(pickScene(rng));
+        streamedSlots.push_back(batch.size());
+        batch.push_back(nullptr);
+      } else {
+        batch.push_back(&in.sceneSamples[pickScene(rng)]);
+      }
+    }
+    // Read after every pick, before the batch's own draws: the generator runs as in memory.
+    const std::vector<PoseTrainingSample> streamed =
+        streamedPicks.empty() ? std::vector<PoseTrainingSample>() : in.sceneIndex->load(streamedPicks);
+    for (size_t j = 0; j < streamed.size(); ++j) batch[streamedSlots[j]] = &streamed[j];
     PoseBatch b = makePoseBatch(batch, config.points, in.modelPoints, opt.modelPoints, in.field, rng, device);
     PoseLossTerms L;
     try {
@@ -139,7 +154,8 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   nlohmann::json training = in.provenance;
   training["steps"] = opt.steps;
   training["seconds"] = result.seconds;
-  training["scene_samples"] = in.sceneSamples.size();
+  training["scene_samples"] = sceneCount;
+  training["scene_samples_streamed"] = in.sceneIndex != nullptr;
   training["view_samples"] = views ? in.viewSamples.size() : 0;
   training["threads"] = torch::get_num_threads();
   net->eval();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/samples/scene_sample_index.h"
 #include "nets/pose/batch.h"
 #include "nets/pose/config.h"
 #include "nets/pose/network.h"
@@ -21,6 +22,9 @@ namespace dtf::nets {
 struct PoseTrainerInputs {
   PoseConfig config;
   std::vector<PoseTrainingSample> sceneSamples;  // from the scenes' ground-truth masks
+  // Set: the scene samples instead of sceneSamples, each read from its frame when a batch draws it
+  // (the same samples, so the same training); it must outlive the training.
+  const SceneSampleIndex* sceneIndex = nullptr;
   std::vector<PoseTrainingSample> viewSamples;   // viewpoint sampling (used when the strategy is on)
   std::map<std::string, std::vector<Eigen::Vector3f>> modelPoints;  // canonical, per instance
   Eigen::Matrix<double, 6, 3> meanSizes = Eigen::Matrix<double, 6, 3>::Constant(0.15);

@@ -147,7 +147,7 @@ TEST(IoNocsFrame, ListsFramesInOrderAndReadsWithoutAnnotations) {
   EXPECT_EQ(listNocsFrames(d), (std::vector<std::string>{(d / "0000").string(), (d / "0001").string(), (d / "0002").string()}));
   fs::remove(d / "0001_mask.png");
   fs::remove(d / "0001_meta.txt");
-  RgbdFrame r = readNocsFrame((d / "0001").string(), FrameReadOptions{false});
+  RgbdFrame r = readNocsFrame((d / "0001").string(), FrameReadOptions{FrameAnnotations::None});
   EXPECT_TRUE(r.mask.empty());
   EXPECT_EQ(r.depthMm.cols, 64);
   EXPECT_INPUT_ERROR(listNocsFrames(d / "nope"), "nope", "not a folder");
@@ -407,7 +407,7 @@ TEST(IoNocsFrame, DegenerateFramesFoldersAndOrphanDepthAreRefused) {
   writeIntrinsicsFile(tiny / "intrinsics.json", {1, 1, 0, 0, 1, 1});
   writePngAtomically((tiny / "0000").string() + "_color.png", cv::Mat(1, 1, CV_8UC3, cv::Scalar(1, 2, 3)));
   writePngAtomically((tiny / "0000").string() + "_depth.png", cv::Mat(1, 1, CV_16UC1, cv::Scalar(900)));
-  EXPECT_INPUT_ERROR(readNocsFrame((tiny / "0000").string(), FrameReadOptions{false}), "0000_color.png",
+  EXPECT_INPUT_ERROR(readNocsFrame((tiny / "0000").string(), FrameReadOptions{FrameAnnotations::None}), "0000_color.png",
                      "image is 1x1; a frame must be at least 8x8");
   // A frame whose colour image is missing does not silently drop out of a listing.
   fs::copy_file(prefixIn(d) + "_depth.png", (d / "0005_depth.png"));

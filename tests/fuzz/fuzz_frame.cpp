@@ -96,7 +96,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   dtf::fuzz::expectReadOrError([&] { dtf::readNocsFrame(good.prefix); });
   dtf::FrameReadOptions imagesOnly;
-  imagesOnly.annotations = false;
+  imagesOnly.annotations = dtf::FrameAnnotations::None;
   dtf::fuzz::expectReadOrError([&] { dtf::readNocsFrame(good.prefix, imagesOnly); });
   const std::string& restore = good.bytes[part];
   dtf::fuzz::writeBytes(good.partPath(part), reinterpret_cast<const uint8_t*>(restore.data()), restore.size());
