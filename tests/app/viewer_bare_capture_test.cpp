@@ -1,7 +1,7 @@
 // The viewer on a user's own capture: colour + depth + camera, no mask, meta, coord or gt (a copy
 // of a shipped demo frame with those left out). It opens as a prefix, a folder, a frame's file
-// or two explicit files, shows no ground truth instead of an error, and Detect runs on it and
-// lists the detections that got no pose.
+// or two explicit files, shows no ground truth instead of an error, Detect runs on it and lists
+// the detections that got no pose, and the detections export.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,8 +10,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/viewer/detection_job.h"
+#include "app/viewer/export_actions.h"
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/shape_actions.h"
+#include "core/field/field_weights.h"
 #include "core/io/image_file.h"
 
 namespace dtf::viewer {
@@ -86,6 +88,13 @@ TEST(ViewerBareCapture, DetectRunsAndListsObjectsWithoutEnoughDepth) {
   ASSERT_FALSE(state.predictions.empty());
   EXPECT_TRUE(state.leftOutDetections.empty());
   for (const PredictedObject& p : state.predictions) EXPECT_EQ(p.groundTruth, -1);
+  // Export works without ground truth: every detection meshed as the viewer does it (one a
+  // frame), then all of them at their poses with the point cloud.
+  state.field = std::make_shared<const field::FieldWeights>(field::readFieldWeights(kAssets / "field/field.dtfw"));
+  for (size_t i = 0; i < state.predictions.size(); ++i) updateShapes(state, 0);
+  const std::string exported = exportObjects(state, {(d / "all.glb").string(), true, true, true, true});
+  EXPECT_NE(exported.find(std::to_string(state.predictions.size()) + " object"), std::string::npos) << exported;
+  EXPECT_GT(fs::file_size(d / "all.glb"), 1000u);
 
   // The same frame with a hole where the best detection is: its object has no depth left and
   // is listed with the reason, not lost.
