@@ -276,7 +276,13 @@ void runBenchMesh(const FieldArgs& a) {
 }
 
 cv::Mat labelled(cv::Mat img, const std::string& text) {
-  cv::putText(img, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+  // A long instance name (a scan's, a ShapeNet id) is drawn smaller rather than into the next tile.
+  constexpr double kScale = 0.55;
+  constexpr int kMargin = 8;
+  int baseline = 0;
+  const int width = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, kScale, 1, &baseline).width;
+  const double scale = width > img.cols - 2 * kMargin ? kScale * (img.cols - 2 * kMargin) / width : kScale;
+  cv::putText(img, text, {kMargin, 22}, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
   return img;
 }
 
