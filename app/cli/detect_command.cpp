@@ -1,6 +1,8 @@
-// `dtf detect --frame PREFIX --out RESULT.json [--detector DIR] [--overlay PNG] [--device] [--threads]`:
-// runs the RGB-D detector on one NOCS-layout frame (PREFIX_color.png, PREFIX_depth.png, camera
-// from the nearest intrinsics.json) and writes
+// `dtf detect --frame PREFIX | --color FILE --depth FILE [--intrinsics fx,fy,cx,cy] [--depth-scale S]
+//  --out RESULT.json [--detector DIR] [--overlay PNG] [--device] [--threads]`:
+// runs the RGB-D detector on one frame (PREFIX_color.png or .jpg and PREFIX_depth.png, camera from
+// the nearest intrinsics.json; or two files and the camera on the command line; annotations
+// beside it are read when there, never needed: core/io/capture_files.h) and writes
 //   RESULT.json  {"frame": PREFIX, "model": DIR, "image_size": [w, h], "timing_ms": {...} (the whole
 //                 run and its parts: see runDetect),
 //                 "objects": [{"category": "mug", "score": 0.91, "center_px": [u, v],
