@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
+#include "core/common/parallel_for.h"
 #include "core/data/mesh_area_sampler.h"
 #include "core/data/random.h"
 #include "core/geometry/mesh_orientation.h"
@@ -13,22 +13,6 @@
 #include "core/geometry/winding_number.h"
 
 namespace dtf {
-
-namespace {
-
-template <class F>
-void parallelFor(int n, int threads, const F& body) {
-  const int t = std::max(1, std::min(threads, n));
-  auto work = [&](int part) {
-    for (int i = part; i < n; i += t) body(i);
-  };
-  std::vector<std::thread> pool;
-  for (int p = 1; p < t; ++p) pool.emplace_back(work, p);
-  work(0);
-  for (auto& th : pool) th.join();
-}
-
-}  // namespace
 
 SdfSamples sampleMeshSdf(const TriangleMesh& input, const SdfSampleOptions& options, uint64_t seed, int threads) {
   TriangleMesh mesh = input;

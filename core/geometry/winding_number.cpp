@@ -3,7 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <thread>
+
+#include "core/common/parallel_for.h"
 
 namespace dtf {
 
@@ -118,15 +119,8 @@ double WindingNumberIndex::windingNumber(const Eigen::Vector3f& q) const {
 
 std::vector<float> WindingNumberIndex::windingNumbers(const std::vector<Eigen::Vector3f>& queries, int threads) const {
   std::vector<float> out(queries.size());
-  const int n = static_cast<int>(queries.size());
-  const int t = std::max(1, std::min(threads, n));
-  auto work = [&](int part) {
-    for (int i = part; i < n; i += t) out[i] = static_cast<float>(windingNumber(queries[i]));
-  };
-  std::vector<std::thread> pool;
-  for (int p = 1; p < t; ++p) pool.emplace_back(work, p);
-  work(0);
-  for (auto& th : pool) th.join();
+  parallelFor(static_cast<int>(queries.size()), threads,
+              [&](int i) { out[i] = static_cast<float>(windingNumber(queries[i])); });
   return out;
 }
 

@@ -163,6 +163,18 @@ Eigen::Vector3d categoryFront(Category c) {
   return c == Category::Mug ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
 }
 
+// The model's mesh as read (compacted) under its name and category, with the reader's warnings;
+// the canonical frame is the caller's to make.
+PreparedInstance readModelMesh(const std::string& name, Category category, const fs::path& objFile) {
+  TexturedObj obj = readTexturedObj(objFile);
+  PreparedInstance out;
+  out.name = name;
+  out.category = category;
+  out.warnings = std::move(obj.warnings);
+  out.canonicalMesh = compactMesh(obj.mesh);
+  return out;
+}
+
 }  // namespace
 
 std::optional<Category> categoryFromShapeNetSynset(const std::string& synset) {
@@ -240,12 +252,7 @@ Eigen::Matrix3d categoryTurn(Category category) {
 }
 
 PreparedInstance prepareMeshInstance(const NocsModelRef& model, const MeshInstanceOptions& options) {
-  TexturedObj obj = readTexturedObj(model.objFile);
-  PreparedInstance out;
-  out.name = model.name;
-  out.category = model.category;
-  out.warnings = std::move(obj.warnings);
-  out.canonicalMesh = compactMesh(obj.mesh);
+  PreparedInstance out = readModelMesh(model.name, model.category, model.objFile);
   if (model.source == NocsSource::Camera) {
     Eigen::Matrix3d flipZ = Eigen::Matrix3d::Identity();
     flipZ(2, 2) = -1;
@@ -323,12 +330,7 @@ PreparedInstance prepareScannedMeshInstance(const ScannedModelRef& model, const 
   }
   R = R.array().round().matrix();  // axis to axis: exact 0 / +-1 entries
 
-  TexturedObj obj = readTexturedObj(model.objFile);
-  PreparedInstance out;
-  out.name = model.name;
-  out.category = model.category;
-  out.warnings = std::move(obj.warnings);
-  out.canonicalMesh = compactMesh(obj.mesh);
+  PreparedInstance out = readModelMesh(model.name, model.category, model.objFile);
   transform(out.canonicalMesh, R / model.unitsPerMetre);
   const Eigen::Vector3d metric = centreAndScale(out.canonicalMesh, 0, model.objFile);
   out.metricSize = metric;

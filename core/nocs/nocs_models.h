@@ -69,7 +69,8 @@ enum class MeshAxis { PlusX, MinusX, PlusY, MinusY, PlusZ, MinusZ };
 std::optional<MeshAxis> meshAxisFromName(const std::string& name);
 const std::string& meshAxisName(MeshAxis axis);
 
-// A mesh outside NOCS (../shared/real/objects: z up, metres): the caller says what it is.
+// A mesh outside NOCS (a scan, a download: any up axis, any unit; docs/examples/real_scans.json):
+// the caller says what it is.
 struct ScannedModelRef {
   std::string name;
   Category category = Category::Bottle;

@@ -23,6 +23,12 @@ const std::vector<NocsSplit>& nocsSplits() {
   return splits;
 }
 
+std::vector<std::string> nocsSplitNames() {
+  std::vector<std::string> names;
+  for (const NocsSplit& s : nocsSplits()) names.push_back(s.name);
+  return names;
+}
+
 const NocsSplit& nocsSplitByName(const std::string& name) {
   std::string names;
   for (const NocsSplit& s : nocsSplits()) {

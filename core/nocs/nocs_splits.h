@@ -31,6 +31,8 @@ struct NocsSplit {
 
 // The four, in that order.
 const std::vector<NocsSplit>& nocsSplits();
+// Their names, in that order.
+std::vector<std::string> nocsSplitNames();
 
 // Throws InputError("--splits", ...) listing the names when `name` is none of them.
 const NocsSplit& nocsSplitByName(const std::string& name);

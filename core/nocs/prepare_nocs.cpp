@@ -17,6 +17,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/median.h"
+#include "core/common/parallel_for.h"
 #include "core/common/text_file.h"
 #include "core/data/instance_set.h"
 #include "core/io/gt_file.h"
@@ -34,34 +35,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// fn(i) for every i in [0, count) on `threads` workers that pull indices from one counter. The
-// first exception stops the others (they finish their current item) and is rethrown here.
-void parallelFor(int count, int threads, const std::function<void(int)>& fn) {
-  std::atomic<int> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto worker = [&] {
-    while (!stop) {
-      const int i = next++;
-      if (i >= count) return;
-      try {
-        fn(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  const int n = std::max(1, std::min(threads, count));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
 
 // The tight box of a written instance mesh: the extents the frames' derived sizes scale, read back
 // from the file so that a resumed run uses the very numbers a run from scratch does.
@@ -165,7 +138,7 @@ void prepareModels(const PrepareNocsOptions& o, SplitWork& w, PrepareSplitSummar
   if (isFile(w.setDir / "instances" / "index.json"))
     for (const auto& r : readInstanceIndex(w.setDir))
       if (r.split == w.split->outSplit) indexed.insert(r.name);
-  std::vector<int> todo;
+  std::vector<int> pending;
   for (int i = 0; i < static_cast<int>(models.size()); ++i) {
     const std::string& name = models[i].name;
     const bool there = indexed.count(name) && isFile(w.instanceDir / (name + ".ply")) &&
@@ -173,12 +146,12 @@ void prepareModels(const PrepareNocsOptions& o, SplitWork& w, PrepareSplitSummar
     if (there)
       ++s.modelsAlreadyThere;
     else
-      todo.push_back(i);
+      pending.push_back(i);
   }
-  log.start("models " + w.split->name, static_cast<int>(todo.size()), s.modelsAlreadyThere);
-  std::vector<double> seconds(todo.size(), -1);
-  parallelFor(static_cast<int>(todo.size()), o.threads, [&](int t) {
-    const NocsModelRef& model = models[todo[t]];
+  log.start("models " + w.split->name, static_cast<int>(pending.size()), s.modelsAlreadyThere);
+  std::vector<double> seconds(pending.size(), -1);
+  parallelFor(static_cast<int>(pending.size()), o.threads, [&](int t) {
+    const NocsModelRef& model = models[pending[t]];
     const auto start = Clock::now();
     PreparedInstance instance;
     try {
@@ -198,13 +171,13 @@ void prepareModels(const PrepareNocsOptions& o, SplitWork& w, PrepareSplitSummar
     log.done();
   });
   log.finish();
-  for (size_t t = 0; t < todo.size(); ++t) {
+  for (size_t t = 0; t < pending.size(); ++t) {
     if (seconds[t] < 0) continue;
     ++s.modelsPrepared;
-    s.meshNames.push_back(models[todo[t]].name);
+    s.meshNames.push_back(models[pending[t]].name);
     s.meshSeconds.push_back(seconds[t]);
   }
-  s.modelsSkipped = static_cast<int>(todo.size()) - s.modelsPrepared;
+  s.modelsSkipped = static_cast<int>(pending.size()) - s.modelsPrepared;
 }
 
 // The canonical extents of the split's instances written so far (now or by an earlier run).
@@ -244,13 +217,13 @@ void prepareFrames(const PrepareNocsOptions& o, SplitWork& w, PrepareSplitSummar
   if (n == 0) return;
   createFolder(w.sceneDir);
   std::vector<char> present(n, 0);  // the frame is in the output when this split's stage ends
-  std::vector<int> todo, there;
+  std::vector<int> pending, there;
   for (int k = 0; k < n; ++k) {
     if (preparedFrameExists(w.sceneDir / preparedFrameName(k))) {
       present[k] = 1;
       there.push_back(k);
     } else {
-      todo.push_back(k);
+      pending.push_back(k);
     }
   }
   s.framesAlreadyThere = static_cast<int>(there.size());
@@ -285,14 +258,14 @@ void prepareFrames(const PrepareNocsOptions& o, SplitWork& w, PrepareSplitSummar
     if (it == w.extents.end()) return std::nullopt;
     return it->second;
   };
-  std::vector<double> seconds(todo.size(), -1);
-  std::vector<char> copied(todo.size(), 0);
-  std::vector<int> withoutGt(todo.size(), 0);
+  std::vector<double> seconds(pending.size(), -1);
+  std::vector<char> copied(pending.size(), 0);
+  std::vector<int> withoutGt(pending.size(), 0);
   std::map<IntrinsicsKey, std::pair<int, CameraIntrinsics>> intrinsics;  // first frame of each camera seen
   std::map<IntrinsicsKey, int> intrinsicsCount;
-  log.start("frames " + w.split->name, static_cast<int>(todo.size()), s.framesAlreadyThere);
-  parallelFor(static_cast<int>(todo.size()), o.threads, [&](int t) {
-    const int k = todo[t];
+  log.start("frames " + w.split->name, static_cast<int>(pending.size()), s.framesAlreadyThere);
+  parallelFor(static_cast<int>(pending.size()), o.threads, [&](int t) {
+    const int k = pending[t];
     const NocsFrameRef& ref = refs[k];
     const auto start = Clock::now();
     NocsFrameResult result;
@@ -333,14 +306,14 @@ void prepareFrames(const PrepareNocsOptions& o, SplitWork& w, PrepareSplitSummar
     log.done();
   });
   log.finish();
-  for (size_t t = 0; t < todo.size(); ++t) {
+  for (size_t t = 0; t < pending.size(); ++t) {
     if (seconds[t] < 0) continue;
     ++s.framesPrepared;
     s.frameSeconds.push_back(seconds[t]);
     s.colorCopied += copied[t];
     s.objectsWithoutGt += withoutGt[t];
   }
-  s.framesSkipped = static_cast<int>(todo.size()) - s.framesPrepared;
+  s.framesSkipped = static_cast<int>(pending.size()) - s.framesPrepared;
 
   // sources.txt: every frame now in the folder, in order, with those an earlier run with a larger
   // --max-frames wrote beyond this run's.

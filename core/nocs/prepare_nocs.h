@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/nocs/nocs_models.h"
+#include "core/nocs/nocs_splits.h"
 #include "core/nocs/prepare_frame_writer.h"
 
 namespace dtf {
@@ -32,7 +33,7 @@ namespace dtf {
 struct PrepareNocsOptions {
   std::filesystem::path root;   // the NOCS README layout: camera/, camera_full_depths/, real/, obj_models/
   std::filesystem::path out;
-  std::vector<std::string> splits = {"camera_train", "camera_val", "real_train", "real_test"};
+  std::vector<std::string> splits = nocsSplitNames();
   int threads = 2;
   int maxFrames = 0;            // per split, the first ones in published order; 0 = all
   std::filesystem::path gtsFile;  // scripts/nocs_gts_to_json.py's output; empty = derive every pose
