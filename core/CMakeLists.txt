@@ -17,5 +17,5 @@ add_library(dtf_core STATIC ${DTF_CORE_SOURCES})
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dtf_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads
-  PRIVATE OpenMeshCore TinyGLTF::TinyGLTF nanoflann::nanoflann)
+  PRIVATE OpenMeshCore OpenMeshTools TinyGLTF::TinyGLTF nanoflann::nanoflann)
 target_compile_options(dtf_core PRIVATE -Wall -Wextra)

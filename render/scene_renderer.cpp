@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/data/scene_shading.h"
+#include "core/data/scene_shadows.h"
 #include "core/data/scene_table.h"
 
 namespace dtf::render {
@@ -17,10 +18,15 @@ Eigen::Matrix4f toCamera(const Eigen::Matrix3d& R, const Eigen::Vector3d& t, dou
 }
 
 std::vector<Eigen::Vector3f> shadeStatic(const TriangleMesh& mesh, const std::vector<Eigen::Vector3f>& albedo,
-                                         const SceneLight& light, const Eigen::Vector3d& eye, float specular) {
+                                         const SceneLight& light, const Eigen::Vector3d& eye, float specular,
+                                         const std::vector<float>* lit = nullptr) {
   std::vector<Eigen::Vector3f> c(mesh.vertices.size());
+  ShadingMaterial material;
+  material.specular = specular;
   for (size_t i = 0; i < c.size(); ++i)
-    c[i] = shadePoint(albedo[i], mesh.vertices[i].cast<double>(), mesh.normals[i].cast<double>(), light, eye, specular);
+    c[i] = lit ? shadePoint(albedo[i], mesh.vertices[i].cast<double>(), mesh.normals[i].cast<double>(), light, eye,
+                            material, (*lit)[i])
+               : shadePoint(albedo[i], mesh.vertices[i].cast<double>(), mesh.normals[i].cast<double>(), light, eye, specular);
   return c;
 }
 
@@ -68,6 +74,18 @@ void SceneRenderer::setLayout(const SceneLayout& layout) {
   for (const auto& o : layout_.objects) objectAlbedo_.push_back(objectAlbedo(sceneModel(catalog_, o), o.appearance));
   tableAlbedo_ = tableAlbedo(tableMesh_, layout_, catalog_);
   floorAlbedo_ = floorAlbedo(floorMesh_, layout_);
+  for (size_t i = 0; i < tableAlbedo_.size() && layout_.room.enabled; ++i)
+    if (tableMesh_.vertices[i].y() > -1e-6f)  // the top, not the skirt
+      tableAlbedo_[i] = tableAlbedo_[i].cwiseProduct(roomTableTopFactor(layout_.room, tableMesh_.vertices[i]));
+  room_ = roomSurfaces(layout_.room);
+  roomMeshes_.clear();
+  for (const auto& surface : room_) roomMeshes_.push_back(std::make_unique<GpuMesh>(surface.mesh));
+  // The main light's cast shadows do not depend on the view: traced once per layout.
+  // The top's grid spacing: its first two vertices are neighbours (makeTableMesh).
+  const float spacing = tableMesh_.vertices.size() > 1 ? (tableMesh_.vertices[1] - tableMesh_.vertices[0]).norm() : 0.0f;
+  SceneShadowMaps shadows = castSceneShadows(catalog_, layout_, tableMesh_, spacing);
+  objectLit_ = std::move(shadows.objects);
+  tableLit_ = std::move(shadows.table);
 }
 
 SceneFrameImages SceneRenderer::render(const SceneView& view) {
@@ -78,18 +96,26 @@ SceneFrameImages SceneRenderer::render(const SceneView& view) {
   const Eigen::Matrix4f worldToCamera = toCamera(view.worldToCameraR, view.worldToCameraT, 1.0);
 
   TriangleMesh colors;
-  colors.colors = shadeStatic(tableMesh_, tableAlbedo_, layout_.light, eye, 0.08f);
+  colors.colors = shadeStatic(tableMesh_, tableAlbedo_, layout_.light, eye,
+                              layout_.room.enabled ? layout_.room.tableSpecular : 0.08f, tableLit_.empty() ? nullptr : &tableLit_);
   table_.update(colors, GpuMesh::kColors);
   renderer_.drawMesh(table_, worldToCamera, 0, unlit);
-  colors.colors = shadeStatic(floorMesh_, floorAlbedo_, layout_.light, eye, 0.0f);
-  floor_.update(colors, GpuMesh::kColors);
-  renderer_.drawMesh(floor_, worldToCamera, 0, unlit);
+  if (!layout_.room.enabled) {  // a room brings its own floor
+    colors.colors = shadeStatic(floorMesh_, floorAlbedo_, layout_.light, eye, 0.0f);
+    floor_.update(colors, GpuMesh::kColors);
+    renderer_.drawMesh(floor_, worldToCamera, 0, unlit);
+  }
+  for (size_t k = 0; k < room_.size(); ++k) {  // background (id 0), with depth
+    colors.colors = shadeStatic(room_[k].mesh, room_[k].albedo, layout_.light, eye, room_[k].specular);
+    roomMeshes_[k]->update(colors, GpuMesh::kColors);
+    renderer_.drawMesh(*roomMeshes_[k], worldToCamera, 0, unlit);
+  }
 
   for (size_t k = 0; k < layout_.objects.size(); ++k) {
     const SceneObject& o = layout_.objects[k];
     const SceneModel& m = sceneModel(catalog_, o);
     GpuMesh& mesh = gpuMesh(o);
-    colors.colors = shadeObject(m, o, objectAlbedo_[k], layout_.light, eye);
+    colors.colors = shadeObject(m, o, objectAlbedo_[k], layout_.light, eye, objectLit_.empty() ? nullptr : &objectLit_[k]);
     mesh.update(colors, GpuMesh::kColors);
     const Eigen::Matrix3d R = view.worldToCameraR * objectToWorldRotation(o);
     const Eigen::Vector3d t = view.worldToCameraR * o.positionM + view.worldToCameraT;

@@ -38,6 +38,12 @@ class SceneRenderer : public SceneFrameRenderer {
   SceneLayout layout_;
   std::vector<std::vector<Eigen::Vector3f>> objectAlbedo_;
   std::vector<Eigen::Vector3f> tableAlbedo_, floorAlbedo_;
+  // The room around the table (SceneLayout::room), rebuilt per layout; empty when it is off.
+  std::vector<RoomSurface> room_;
+  std::vector<std::unique_ptr<GpuMesh>> roomMeshes_;
+  // The main light's share per vertex (SceneLight::castShadows; empty when off).
+  std::vector<std::vector<float>> objectLit_;
+  std::vector<float> tableLit_;
 };
 
 // The factory synthesizeScenes takes: SceneRenderers, made (and used) where a GL context is current.

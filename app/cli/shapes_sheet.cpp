@@ -33,7 +33,7 @@ Eigen::Matrix4f viewFrom(float az, float el, float distance) {
 }
 }  // namespace
 
-cv::Mat renderShapeSheet(int perCategory, uint64_t seed, int cellPx) {
+cv::Mat renderShapeSheet(int perCategory, uint64_t seed, int cellPx, ShapeFamilies families) {
   auto context = render::createOffscreenContext();
   render::OffscreenRenderer renderer(cellPx, cellPx);
   CameraIntrinsics camera{1.0 * cellPx, 1.0 * cellPx, 0.5 * (cellPx - 1), 0.5 * (cellPx - 1), cellPx, cellPx};
@@ -41,7 +41,7 @@ cv::Mat renderShapeSheet(int perCategory, uint64_t seed, int cellPx) {
   renderer.setBackground({1.f, 1.f, 1.f});
   const int labelPx = 22;
   cv::Mat sheet(kNumCategories * (cellPx + labelPx), perCategory * cellPx, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto ids = listInstances(Split::Train, InstanceCounts::same(perCategory), seed);
+  const auto ids = listInstances(Split::Train, InstanceCounts::same(perCategory), seed, families);
   for (size_t i = 0; i < ids.size(); ++i) {
     ShapeInstance s = generateInstance(ids[i]);
     s.mesh.colors.resize(s.mesh.vertices.size());

@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
+#include "core/data/shape_families.h"
+
 namespace dtf::cli {
 
 // Needs no current context (it makes its own offscreen one). cellPx: size of one square picture.
-cv::Mat renderShapeSheet(int perCategory, uint64_t seed, int cellPx);
+cv::Mat renderShapeSheet(int perCategory, uint64_t seed, int cellPx, ShapeFamilies families = ShapeFamilies::Classic);
 
 }  // namespace dtf::cli

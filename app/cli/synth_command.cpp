@@ -1,5 +1,5 @@
 // `dtf synth --out DIR --split train|val|test --scenes N --seed S [--style clean|real]
-// [--views K] [--per-category M] [--instance-seed S2]`: a data set in the NOCS layout (docs/ARCHITECTURE.md): the
+// [--views K] [--per-category M] [--instance-seed S2] [--families classic|wide]`: a data set in the NOCS layout (docs/ARCHITECTURE.md): the
 // split's instances (train instances for train and val, the unseen test instances for test) and
 // N scene layouts seen from K viewpoints each, with a progress bar and the measured frames/s.
 // `dtf synth sheet --out PNG [--frames F] SCENEDIR...`: a contact sheet of the first F frames of
@@ -17,6 +17,7 @@
 #include "core/data/scene_synthesizer.h"
 #include "core/io/image_file.h"
 #include "core/io/nocs_frame_reader.h"
+#include "core/nocs/scan_preparation.h"
 #include "core/training/progress_bar.h"
 #include "render/gl_context.h"
 #include "render/scene_renderer.h"
@@ -25,7 +26,7 @@ namespace dtf::cli {
 namespace {
 
 struct SynthArgs {
-  std::string out, split = "train", style = "clean", scenesDir;
+  std::string out, split = "train", style = "clean", scenesDir, randomize = "none";
   int scenes = 10, views = 1, perCategory = 10, threads = 0;
   // Instance files and scene meshes: the shape library's default marching-cubes resolution (128
   // cells). 64 renders faster but loses walls thinner than a cell (thin bowls get slits).
@@ -36,6 +37,9 @@ struct SynthArgs {
   // field was trained on (whose codes supervise the detector): -1 means the same as `seed`.
   std::int64_t instanceSeed = -1;
   bool sdfSamples = false;  // the frames need only the meshes (see --sdf-samples)
+  std::string families = "classic";  // procedural shape families of the instances
+  std::string scans;        // a `dtf prepare scans` folder, empty for none
+  double scanShare = 0.3;
 };
 
 // Bytes of the regular files in `dir` whose names end with `suffix` (not recursive).
@@ -74,9 +78,20 @@ void runSynth(const SynthArgs& a) {
   instanceOptions.samples.volumeSamples = a.sdfVolumeSamples;
   instanceOptions.samples.surfaceSamples = a.sdfSurfaceSamples;
   instanceOptions.sdfSamples = a.sdfSamples;
+  const auto families = shapeFamiliesFromName(a.families);
+  if (!families) throw InputError("--families", "must be classic or wide, got '" + a.families + "'");
+  instanceOptions.families = *families;
   const auto ids = writeInstanceSet(a.out, instanceSplit, InstanceCounts::same(a.perCategory), instanceSeed, instanceOptions,
                                     [&](int done, int, const std::string& name) { instanceBar.update(done, name); });
   instanceBar.finish();
+  if (!a.scans.empty()) {
+    MeshInstanceOptions scanOptions;
+    scanOptions.samples = instanceOptions.samples;
+    scanOptions.seed = instanceSeed;
+    scanOptions.threads = instanceOptions.threads;
+    const int n = writeScanInstances(a.out, instanceSplit, a.scans, a.split, scanOptions);
+    std::cout << "scanned instances: " << n << " of " << a.scans << " written beside them\n";
+  }
   std::vector<ShapeInstance> instances;
   ShapeMeshOptions mesh;
   mesh.resolution = a.sceneMeshResolution;
@@ -90,8 +105,12 @@ void runSynth(const SynthArgs& a) {
   o.views = a.views;
   o.seed = a.seed;
   o.style = parseSensorStyle(a.style, "--style");
+  o.randomization = parseSceneRandomization(a.randomize, "--randomize");
   o.workerThreads = a.threads;
-  std::cout << "scenes: " << a.scenes << " x " << a.views << " views, style " << a.style << ", "
+  o.scansDir = a.scans;
+  o.scanShare = a.scanShare;
+  std::cout << "scenes: " << a.scenes << " x " << a.views << " views, style " << a.style << ", randomize "
+            << sceneRandomizationName(o.randomization) << ", "
             << context->description() << "\n";
   TrainingProgressBar bar("frames", a.scenes * a.views, std::cerr);
   const auto start = std::chrono::steady_clock::now();
@@ -157,12 +176,30 @@ void registerSynth(CLI::App& app) {
                     "seed of the instances' shapes when it differs from --seed (the field's training set: 1; -1: --seed)")
       ->capture_default_str();
   synth->add_option("--style", a->style, "sensor style: clean (CAMERA25-like) or real (REAL275-like)")->capture_default_str();
+  synth->add_option("--randomize", a->randomize,
+                    "sim-to-real randomisation, comma separated: appearance (labels, metal, glaze, coloured lights, "
+                    "cast shadows), room (walls, cupboards, counters, floors), clutter (boards, books, keyboards, "
+                    "scanned clutter, touching objects), camera (exposure, white balance, blur, noise, JPEG, "
+                    "vignetting), all or none")
+      ->capture_default_str();
   synth->add_option("--per-category", a->perCategory, "instances per category")->capture_default_str();
+  synth->add_option("--families", a->families,
+                    "procedural shape families: classic, or wide (more kinds per category, instances named "
+                    "<category>_wNNNN; docs/SHAPES.md)")
+      ->check(CLI::IsMember({"classic", "wide"}))
+      ->capture_default_str();
   synth->add_option("--threads", a->threads,
                     "worker threads (0: every core for the instances, cores - 1 beside the renderer for the frames' "
                     "noise and PNG encoding)")
       ->capture_default_str();
   synth->add_option("--scenes-dir", a->scenesDir, "where the frames go (default OUT/scenes/SPLIT)");
+  synth->add_option("--scans", a->scans,
+                    "folder of real scans from `dtf prepare scans` (e.g. assets/real_scans): its category scans of the "
+                    "split (train, val: the train scans; test: the held-out val scans) join the instances (and "
+                    "instances/), its clutter scans the distractors (default: none)");
+  synth->add_option("--scan-share", a->scanShare, "with --scans: probability that a category slot takes a scan")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   synth->add_option("--mesh-resolution", a->meshResolution, "marching-cubes cells of the instance meshes written")
       ->capture_default_str();
   synth->add_option("--scene-mesh-resolution", a->sceneMeshResolution, "marching-cubes cells of the meshes rendered")

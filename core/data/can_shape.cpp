@@ -1,11 +1,13 @@
 // Can: a closed solid of revolution with a domed bottom on a standing ring, tapered base and top,
-// a rolled rim bead and a lid recessed below it. y up, bottom at y = 0.
+// a rolled rim bead and a lid recessed below it; food tins (wide families) press ribs into the
+// side wall. y up, bottom at y = 0.
 #include <cmath>
 #include <memory>
 
 #include "core/data/metric_shape.h"
 #include "core/data/profile_curves.h"
 #include "core/data/revolved_profile.h"
+#include "core/data/shape_families.h"
 
 namespace dtf {
 
@@ -39,6 +41,20 @@ MetricShape buildCan(const ShapeParams& params) {
       0.15f);
   pts.pop_back();
   wall.pop_back();
+  // Ribs: n grooves of depth ribDepth, sin^2-shaped, spread over the straight part of the wall
+  // (clear of the base and neck fillets).
+  const int ribs = static_cast<int>(shapeParamOr(params, "rib_count", 0.0));
+  const float yRibLow = baseH + std::min(0.006f, 0.4f * baseH + 0.002f) + 0.002f;
+  const float yRibHigh = H - neckH - bead - std::min(0.01f, 0.5f * neckH + 0.001f) - 0.002f;
+  if (ribs >= 1 && yRibHigh - yRibLow > 0.004f * ribs) {
+    const float ribDepth = static_cast<float>(shapeParam(params, "rib_depth"));
+    wall = subdividePolyline(wall, std::min(0.001f, 0.1f * (yRibHigh - yRibLow) / ribs));
+    for (auto& p : wall) {
+      if (p.y() <= yRibLow || p.y() >= yRibHigh || p.x() < R - 1e-6f) continue;
+      const float s = std::sin(static_cast<float>(M_PI) * ribs * (p.y() - yRibLow) / (yRibHigh - yRibLow));
+      p.x() -= ribDepth * s * s;
+    }
+  }
   pts.insert(pts.end(), wall.begin(), wall.end());
   // Rim bead: a half circle over the top, then down the inside of the rim to the lid.
   appendArc(pts, {rBeadOuter - bead, yBead}, bead, 0.0f, static_cast<float>(M_PI), 0.3f);

@@ -33,7 +33,9 @@ std::optional<Split> splitFromName(const std::string& name) {
 int splitFirstNumber(Split split) { return split == Split::Train ? 0 : split == Split::Val ? 6000 : 8000; }
 int splitCapacity(Split split) { return split == Split::Train ? 6000 : 2000; }
 
-std::vector<InstanceId> listInstances(Split split, const InstanceCounts& counts, uint64_t setSeed) {
+std::vector<InstanceId> listInstances(Split split, const InstanceCounts& counts, uint64_t setSeed,
+                                      ShapeFamilies families) {
+  const bool wide = families == ShapeFamilies::Wide;
   std::vector<InstanceId> out;
   for (Category c : kCategories) {
     const int n = counts.perCategory[categoryIndex(c)];
@@ -44,16 +46,16 @@ std::vector<InstanceId> listInstances(Split split, const InstanceCounts& counts,
     for (int k = 0; k < n; ++k) {
       const int number = splitFirstNumber(split) + k;
       char buf[16];
-      std::snprintf(buf, sizeof(buf), "_%04d", number);
-      out.push_back({c, split, number, categoryName(c) + buf,
-                     hashSeeds(setSeed, static_cast<uint64_t>(categoryId(c)), static_cast<uint64_t>(number))});
+      std::snprintf(buf, sizeof(buf), wide ? "_w%04d" : "_%04d", number);
+      const uint64_t seed = hashSeeds(setSeed, static_cast<uint64_t>(categoryId(c)), static_cast<uint64_t>(number));
+      out.push_back({c, split, number, categoryName(c) + buf, wide ? hashSeeds(seed, kWideFamiliesTag) : seed, families});
     }
   }
   return out;
 }
 
 ShapeInstance generateInstance(const InstanceId& id, const ShapeMeshOptions& mesh) {
-  ShapeInstance s = generateShape(id.category, id.seed, mesh);
+  ShapeInstance s = generateShape(id.category, id.seed, id.families, mesh);
   s.name = id.name;
   return s;
 }
@@ -63,17 +65,20 @@ namespace {
 json recordJson(const InstanceId& id, const ShapeInstance& s) {
   json params = json::object();
   for (const auto& [name, value] : s.params) params[name] = value;
-  return {{"name", id.name},
-          {"category", categoryName(id.category)},
-          {"class_id", categoryId(id.category)},
-          {"split", splitName(id.split)},
-          {"seed", id.seed},
-          {"params", params},
-          {"metric_size", {s.metricSize.x(), s.metricSize.y(), s.metricSize.z()}},
-          {"metric_scale", s.metricScale},
-          {"parts", s.partNames},
-          {"mesh", splitName(id.split) + "/" + id.name + ".ply"},
-          {"samples", splitName(id.split) + "/" + id.name + ".sdf"}};
+  json r = {{"name", id.name},
+             {"category", categoryName(id.category)},
+             {"class_id", categoryId(id.category)},
+             {"split", splitName(id.split)},
+             {"seed", id.seed},
+             {"params", params},
+             {"metric_size", {s.metricSize.x(), s.metricSize.y(), s.metricSize.z()}},
+             {"metric_scale", s.metricScale},
+             {"parts", s.partNames},
+             {"mesh", splitName(id.split) + "/" + id.name + ".ply"},
+             {"samples", splitName(id.split) + "/" + id.name + ".sdf"}};
+  // Classic entries stay as they always were; a wide one says whose table its params follow.
+  if (id.families != ShapeFamilies::Classic) r["families"] = shapeFamiliesName(id.families);
+  return r;
 }
 
 json readIndexJson(const fs::path& file) {
@@ -120,7 +125,7 @@ void sortIndexEntries(std::vector<json>& all) {
 std::vector<InstanceId> writeInstanceSet(const fs::path& dir, Split split, const InstanceCounts& counts,
                                          uint64_t setSeed, const InstanceSetOptions& options,
                                          const InstanceProgress& progress) {
-  const std::vector<InstanceId> ids = listInstances(split, counts, setSeed);
+  const std::vector<InstanceId> ids = listInstances(split, counts, setSeed, options.families);
   const fs::path instancesDir = dir / "instances";
   const fs::path splitDir = instancesDir / splitName(split);
   std::error_code ec;
@@ -245,8 +250,14 @@ std::vector<InstanceRecord> readInstanceIndex(const fs::path& dir) {
       rec.split = *s;
       rec.seed = r.at("seed").get<uint64_t>();
       rec.source = r.value("source", std::string("procedural"));
+      if (r.contains("families")) {
+        const std::string f = r.at("families").get<std::string>();
+        auto families = shapeFamiliesFromName(f);
+        if (!families) throw InputError(where, "unknown families '" + f + "' (classic, wide)");
+        rec.families = *families;
+      }
       if (rec.source == "procedural") {
-        for (const auto& range : shapeParamRanges(rec.category)) {
+        for (const auto& range : shapeParamRanges(rec.category, rec.families)) {
           if (!r.at("params").contains(range.name)) throw InputError(where, "missing parameter '" + range.name + "'");
           rec.params.emplace_back(range.name, r.at("params").at(range.name).get<double>());
         }

@@ -7,7 +7,9 @@
 // Instance k of a category in a split has the global number offset(split) + k (train 0-5999,
 // val 6000-7999, test 8000-9999), its name is "<category>_<NNNN>" with that number, and its shape
 // seed is hashSeeds(setSeed, category id, number): different numbers, so the splits are disjoint
-// by construction, and a larger count only appends instances.
+// by construction, and a larger count only appends instances. Instances of the wide families
+// (core/data/shape_families.h) are named "<category>_w<NNNN>" (same numbers), so that no name
+// means two shapes, and their seed is hashSeeds(setSeed, category id, number, kWideFamiliesTag).
 #pragma once
 #include <Eigen/Core>
 #include <array>
@@ -21,6 +23,7 @@
 #include "core/common/category.h"
 #include "core/data/prepared_instance.h"
 #include "core/data/sdf_sampling.h"
+#include "core/data/shape_families.h"
 #include "core/data/shape_instance.h"
 
 namespace dtf {
@@ -45,13 +48,17 @@ struct InstanceId {
   Category category;
   Split split;
   int number;        // global number (see above)
-  std::string name;  // "<category>_<NNNN>"
+  std::string name;  // "<category>_<NNNN>" ("<category>_w<NNNN>" for the wide families)
   uint64_t seed;     // shape seed
+  ShapeFamilies families = ShapeFamilies::Classic;
 };
+
+constexpr uint64_t kWideFamiliesTag = 0x71de5ba9ULL;
 
 // The instances of a split, category by category in NOCS id order. Throws InputError when a count
 // is negative or above the split's capacity.
-std::vector<InstanceId> listInstances(Split split, const InstanceCounts& counts, uint64_t setSeed);
+std::vector<InstanceId> listInstances(Split split, const InstanceCounts& counts, uint64_t setSeed,
+                                      ShapeFamilies families = ShapeFamilies::Classic);
 // The instance itself (name filled in).
 ShapeInstance generateInstance(const InstanceId& id, const ShapeMeshOptions& mesh = {});
 
@@ -63,6 +70,7 @@ struct InstanceSetOptions {
   // its index entry only, and a .sdf left from an earlier run under its name is removed, as it
   // may be another shape's.
   bool sdfSamples = true;
+  ShapeFamilies families = ShapeFamilies::Classic;  // which instances (listInstances)
 };
 
 // Called after each instance is written (from worker threads, one call at a time).
@@ -82,6 +90,7 @@ struct InstanceRecord {
   Split split;
   uint64_t seed;
   ShapeParams params;                 // empty for a mesh instance (source "mesh")
+  ShapeFamilies families = ShapeFamilies::Classic;  // whose parameter table `params` follows
   std::string source = "procedural";  // "procedural" (made from params) or "mesh" (writeMeshInstance)
   Eigen::Vector3d metricSize;
   double metricScale;
@@ -96,7 +105,8 @@ struct InstanceRecord {
 void writeMeshInstance(const std::filesystem::path& dir, Split split, const PreparedInstance& instance);
 
 // Reads DIR/instances/index.json. Throws InputError naming the file (and entry) when it is
-// missing or malformed. An entry without "source" is procedural and must have every parameter;
+// missing or malformed. An entry without "source" is procedural and must have every parameter of
+// its families' table ("families": "wide", or classic when absent);
 // one with "source": "mesh" has none (params empty).
 std::vector<InstanceRecord> readInstanceIndex(const std::filesystem::path& dir);
 

@@ -37,6 +37,62 @@ Eigen::Vector3f randomColor(Category category, Rng& rng) {
   }
 }
 
+// Where p falls on the label, in label coordinates (canonical units: u across, v = y); false
+// off the label. A wrapped label's u is the arc length on a surface of radius 0.35.
+bool labelCoordinates(const ObjectAppearance& a, const Eigen::Vector3f& p, float& u, float& v) {
+  if (a.label == ObjectAppearance::LabelShape::None || p.y() < a.labelLow || p.y() > a.labelHigh) return false;
+  float d;
+  if (a.label == ObjectAppearance::LabelShape::Wrapped) {
+    d = std::atan2(p.z(), p.x()) / (2.0f * float(M_PI)) - a.labelCentre;
+    d -= std::floor(d + 0.5f);  // -0.5..0.5 turns
+    if (std::fabs(d) > a.labelHalf) return false;
+    d *= 2.0f * float(M_PI) * 0.35f;
+  } else {
+    if (p.z() < 0.0f) return false;
+    d = p.x() - a.labelCentre;
+    if (std::fabs(d) > a.labelHalf) return false;
+  }
+  u = d;
+  v = p.y();
+  return true;
+}
+
+float hashUnit(std::uint64_t seed, std::int64_t i, std::int64_t j) {
+  return static_cast<float>(hashSeeds(seed, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j)) >> 40) *
+         (1.0f / 16777216.0f);
+}
+
+// Paper with rows of dark glyph blocks, gaps between words, ragged row ends, and the logo.
+Eigen::Vector3f printedLabelColor(const ObjectAppearance& a, float u, float v) {
+  const float s = a.logoSize, du = u - a.logoU, dv = v - a.logoV;
+  bool inLogo = false;
+  switch (a.logo) {
+    case ObjectAppearance::LogoShape::None: break;
+    case ObjectAppearance::LogoShape::Disc: inLogo = du * du + dv * dv < s * s; break;
+    case ObjectAppearance::LogoShape::Ellipse: inLogo = std::pow(du / (1.6f * s), 2.0f) + std::pow(dv / (0.7f * s), 2.0f) < 1.0f; break;
+    case ObjectAppearance::LogoShape::Stripes:
+      inLogo = std::fabs(du) < 1.5f * s && std::fabs(dv) < s && dv / (0.5f * s) - std::floor(dv / (0.5f * s)) < 0.55f;
+      break;
+  }
+  if (inLogo) return a.logoColor;
+  const bool nearLogo = a.logo != ObjectAppearance::LogoShape::None && std::fabs(du) < 1.8f * s + a.glyphSize &&
+                        std::fabs(dv) < 1.2f * s + a.glyphSize;
+  const float g = a.glyphSize, margin = 0.6f * g, pitch = 1.7f * g;
+  const float fromTop = (a.labelHigh - margin - v) / pitch;
+  if (nearLogo || fromTop < 0.0f || v < a.labelLow + margin) return a.paperColor;
+  const auto row = static_cast<std::int64_t>(std::floor(fromTop));
+  if (fromTop - row > 0.62f || hashUnit(a.noiseSeed, row, -1) < 0.15f) return a.paperColor;  // between rows, blank rows
+  const float colPitch = 0.8f * g;
+  const float across = u / colPitch;
+  const auto col = static_cast<std::int64_t>(std::floor(across));
+  // Rows end raggedly: each row stops at its own distance from the label's right edge.
+  const float rowEnd = 1.0f - 0.5f * hashUnit(a.noiseSeed, row, -2);
+  const float halfWidth = a.label == ObjectAppearance::LabelShape::Wrapped ? a.labelHalf * 2.0f * float(M_PI) * 0.35f : a.labelHalf;
+  if (u > (2.0f * rowEnd - 1.0f) * halfWidth - margin || u < -halfWidth + margin) return a.paperColor;
+  if (across - col > 0.72f || hashUnit(a.noiseSeed, row, col) < 0.2f) return a.paperColor;  // between glyphs, word gaps
+  return a.inkColor;
+}
+
 }  // namespace
 
 Eigen::Vector3f hsvToRgb(float h, float s, float v) {
@@ -114,7 +170,18 @@ Eigen::Vector3f albedoAt(const ObjectAppearance& a, const Eigen::Vector3f& p) {
   }
   // A fine grain on every surface so that no region is perfectly flat in colour.
   const float grain = 0.9f + 0.2f * valueNoise3(24.0f * p, a.noiseSeed ^ 0x5bd1e995ull);
-  return ((1.0f - w) * a.baseColor + w * a.accentColor) * grain;
+  if (p.y() <= a.capFrom && a.label == ObjectAppearance::LabelShape::None && a.anisotropy <= 0.0f)
+    return ((1.0f - w) * a.baseColor + w * a.accentColor) * grain;
+  Eigen::Vector3f c = (1.0f - w) * a.baseColor + w * a.accentColor;
+  if (p.y() > a.capFrom) c = a.thirdColor;
+  float u = 0.0f, v = 0.0f;
+  if (labelCoordinates(a, p, u, v)) c = printedLabelColor(a, u, v);
+  if (a.anisotropy > 0.0f) {
+    // Brushing marks run around the axis: fast along y, slow around it.
+    const float streak = valueNoise3(Eigen::Vector3f(2.0f * p.x(), 22.0f * p.y(), 2.0f * p.z()), a.noiseSeed ^ 0xb5ull);
+    c *= 1.0f + a.anisotropy * 0.6f * (streak - 0.5f);
+  }
+  return c * grain;
 }
 
 }  // namespace dtf

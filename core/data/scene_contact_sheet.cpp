@@ -42,12 +42,18 @@ cv::Mat colorizeMask(const cv::Mat& mask) {
 cv::Mat frameContactSheet(const std::vector<ContactSheetRow>& rows, int tileWidth) {
   std::vector<cv::Mat> lines;
   for (const auto& row : rows) {
-    const RgbdFrame f = readNocsFrame(row.prefix);
+    // A real capture has colour and depth only: its mask and coord tiles stay black, labelled so.
+    FrameReadOptions read;
+    read.annotations = FrameAnnotations::Auto;
+    const RgbdFrame f = readNocsFrame(row.prefix, read);
+    const bool annotated = !f.mask.empty();
     const cv::Size tile(tileWidth, tileWidth * f.colorBgr.rows / f.colorBgr.cols);
     std::vector<cv::Mat> tiles;
-    const cv::Mat coord = f.coord.empty() ? cv::Mat(f.colorBgr.size(), CV_8UC3, cv::Scalar::all(0)) : encodeCoordMap(f.coord);
-    const char* names[4] = {"colour", "depth", "mask", "coord"};
-    const cv::Mat images[4] = {f.colorBgr, colorizeDepthMm(f.depthMm, 300, 1800), colorizeMask(f.mask), coord};
+    const cv::Mat black(f.colorBgr.size(), CV_8UC3, cv::Scalar::all(0));
+    const cv::Mat coord = f.coord.empty() ? black : encodeCoordMap(f.coord);
+    const char* names[4] = {"colour", "depth", annotated ? "mask" : "no mask", annotated ? "coord" : "no coord"};
+    const cv::Mat images[4] = {f.colorBgr, colorizeDepthMm(f.depthMm, 300, 1800), annotated ? colorizeMask(f.mask) : black,
+                               coord};
     for (int k = 0; k < 4; ++k) {
       cv::Mat t;
       cv::resize(images[k], t, tile, 0, 0, k == 2 ? cv::INTER_NEAREST : cv::INTER_AREA);

@@ -1,6 +1,8 @@
 // A contact sheet of generated frames for looking at the data: one row per frame with its colour,
 // depth (colour-mapped, turbo, 0 = no reading in black), instance mask (one colour per id,
-// background black) and NOCS map (as stored), each scaled to a tile and labelled.
+// background black) and NOCS map (as stored), each scaled to a tile and labelled. A bare capture
+// (colour and depth only) gets black mask and coord tiles, so real captures can sit beside
+// generated frames.
 #pragma once
 #include <string>
 #include <vector>
@@ -10,7 +12,7 @@
 namespace dtf {
 
 struct ContactSheetRow {
-  std::string prefix;  // "DIR/NNNN" of a frame in the NOCS layout
+  std::string prefix;  // "DIR/NNNN" of a frame in the NOCS layout, or of a bare capture
   std::string label;   // shown at the left of the row's first tile, e.g. "clean 0002"
 };
 

@@ -9,7 +9,10 @@
 
 namespace dtf {
 
-enum class DistractorKind { Box, Sphere, Cylinder, Torus, Cone };
+// Board..Carton are the clutter kinds (makeSceneCatalog's clutter pool): they carry their own
+// printed pattern as per-vertex colours in mesh.colors (flat per face or per printed cell, so
+// the edges of marker squares, text lines and keys stay sharp).
+enum class DistractorKind { Box, Sphere, Cylinder, Torus, Cone, Board, Paper, Book, Keyboard, Carton };
 
 struct DistractorShape {
   DistractorKind kind = DistractorKind::Box;
@@ -21,6 +24,10 @@ struct DistractorShape {
 // A random distractor (box, sphere, torus or cone; never a cylinder, which could pass for a
 // can); `index` only names it.
 DistractorShape sampleDistractor(Rng& rng, int index);
+
+// A random clutter object (marker board, paper with text lines, book lying or standing, keyboard,
+// mug-sized printed carton) with its pattern in mesh.colors; `index` only names it.
+DistractorShape sampleClutterDistractor(Rng& rng, int index);
 
 // The solid with its own proportions (before normalisation): box half extents, or radius and
 // height, or torus radii (major, minor); watertight, outward normals, flat faces with their own

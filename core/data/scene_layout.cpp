@@ -33,7 +33,7 @@ double layoutRadiusM(const SceneCatalog& catalog, const SceneLayout& layout) {
   return r;
 }
 
-SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOptions& options, Rng& rng) {
+SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOptions& options, Rng& rng, Rng* scanRng) {
   SceneLayout layout;
   const int numObjects = options.minObjects + static_cast<int>(rng.below(std::max(1, options.maxObjects - options.minObjects + 1)));
   const int numDistractors =
@@ -44,10 +44,12 @@ SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOpti
 
   // Which models: a uniformly random category, then one of its instances, so categories are
   // balanced whatever the number of instances per category.
-  std::vector<std::vector<int>> byCategory(kNumCategories);
+  // Scanned instances are kept apart: the procedural draw happens as without them, and the scan
+  // stream then decides whether a scan of the same category replaces it.
+  std::vector<std::vector<int>> byCategory(kNumCategories), scansByCategory(kNumCategories);
   for (int i = 0; i < static_cast<int>(catalog.instances.size()); ++i) {
     const int c = categoryIndex(catalog.instances[i].category);
-    if (c >= 0) byCategory[c].push_back(i);
+    if (c >= 0) (catalog.instances[i].scanned ? scansByCategory : byCategory)[c].push_back(i);
   }
   std::vector<int> available;
   for (int c = 0; c < kNumCategories; ++c)
@@ -55,8 +57,12 @@ SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOpti
   std::vector<SceneObject> candidates;
   for (int k = 0; k < numObjects && !available.empty(); ++k) {
     SceneObject o;
-    const auto& pool = byCategory[available[static_cast<int>(rng.below(static_cast<int>(available.size())))]];
+    const int category = available[static_cast<int>(rng.below(static_cast<int>(available.size())))];
+    const auto& pool = byCategory[category];
     o.modelIndex = pool[static_cast<int>(rng.below(static_cast<int>(pool.size())))];
+    const auto& scans = scansByCategory[category];
+    if (scanRng && options.scanShare > 0 && !scans.empty() && scanRng->uniform() < options.scanShare)
+      o.modelIndex = scans[static_cast<int>(scanRng->below(static_cast<int>(scans.size())))];
     candidates.push_back(o);
   }
   for (int k = 0; k < numDistractors; ++k) {

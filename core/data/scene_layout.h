@@ -13,6 +13,7 @@
 #include "core/common/category.h"
 #include "core/data/random.h"
 #include "core/data/scene_appearance.h"
+#include "core/data/scene_room.h"
 #include "core/geometry/triangle_mesh.h"
 
 namespace dtf {
@@ -31,6 +32,12 @@ struct SceneModel {
   // "handle" part; empty / -1 for shapes without a handle. handle_visible is decided with them.
   std::function<int(const Eigen::Vector3f&)> part;
   int handlePart = -1;
+  // Colours of a real object's surface (a scan's texture baked per vertex, 0..1), one per mesh
+  // vertex; empty for procedural shapes, whose colour comes from their ObjectAppearance.
+  std::vector<Eigen::Vector3f> vertexAlbedo;
+  // A scanned instance (core/data/scanned_models.h), chosen for a category slot with probability
+  // SceneLayoutOptions::scanShare instead of a procedural one; never drawn as a procedural one.
+  bool scanned = false;
 };
 
 // Fills footprintRadius and bottomY from the mesh.
@@ -58,9 +65,28 @@ struct TableAppearance {
   std::uint64_t seed = 0;
 };
 
+// A directional light beside the main one (a window, a lamp, a fill): it lights and makes
+// highlights but casts no shadow.
+struct DirectionalLight {
+  Eigen::Vector3d towardsLight = Eigen::Vector3d::UnitY();  // world, unit
+  double intensity = 0.3;
+  Eigen::Vector3f color = Eigen::Vector3f::Ones();
+};
+
+// The main light is the strongest. At the defaults of color, ambientColor, extraLights and
+// castShadows (white, no extra light, no shadows) a scene is shaded as the plain generator does.
 struct SceneLight {
   Eigen::Vector3d towardsLight = Eigen::Vector3d(0.3, 1.0, 0.2).normalized();  // world, unit
   double ambient = 0.35, diffuse = 0.75;
+  Eigen::Vector3f color = Eigen::Vector3f::Ones();         // the main light's colour
+  Eigen::Vector3f ambientColor = Eigen::Vector3f::Ones();  // the ambient's colour
+  std::vector<DirectionalLight> extraLights;
+  // Hard shadows of the objects for the main light, on the table and on each other
+  // (core/data/scene_shadows.h).
+  bool castShadows = false;
+  // Angular radius of the main light (radians): 0 a point-like sun with hard shadow edges, more
+  // a window or lamp whose shadows on the table blur with the distance from the object.
+  double lightRadiusRad = 0.0;
 };
 
 struct SceneLayout {
@@ -69,6 +95,7 @@ struct SceneLayout {
   SceneLight light;
   double tableHalfSizeM = 0.9;  // the table top is [-h, h]^2 in world x, z
   double tableHeightM = 0.75;   // the floor is at y = -tableHeightM
+  SceneRoom room;               // walls, furniture, floor kinds; default: none (the plain floor)
 };
 
 struct SceneLayoutOptions {
@@ -80,11 +107,18 @@ struct SceneLayoutOptions {
   // radius), retried up to 300 times each (the disc widening by 1% a try after the 100th) and
   // dropped when no free spot is found.
   double packingDensity = 0.3, minPlacementRadiusM = 0.1;
+  // Probability that a category slot takes one of the catalog's scanned instances of that
+  // category (SceneModel::scanned) instead of the procedural one drawn for it; the choice comes
+  // from the scan stream passed to sampleSceneLayout, so the layout stream draws as without scans.
+  double scanShare = 0.0;
 };
 
 // Deterministic for a given catalog, options and RNG state. Throws InputError when the catalog
 // has no instances but objects are requested.
-SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOptions& options, Rng& rng);
+// `scanRng` (the scene's own scan stream) decides the scanned instances; without it, or with
+// scanShare 0, no scanned instance is placed.
+SceneLayout sampleSceneLayout(const SceneCatalog& catalog, const SceneLayoutOptions& options, Rng& rng,
+                              Rng* scanRng = nullptr);
 
 // The model behind an object.
 const SceneModel& sceneModel(const SceneCatalog& catalog, const SceneObject& object);

@@ -10,15 +10,26 @@
 #include <thread>
 
 #include "core/common/error.h"
+#include "core/data/camera_effects.h"
 #include "core/data/random.h"
+#include "core/data/scene_appearance_randomizer.h"
 #include "core/data/scene_catalog.h"
+#include "core/data/scene_clutter.h"
+#include "core/data/scene_room.h"
+#include "core/data/scanned_models.h"
 #include "core/data/scene_ground_truth.h"
+#include "core/data/sensor_randomization.h"
 #include "core/io/intrinsics_file.h"
 #include "core/io/nocs_frame_writer.h"
 
 namespace dtf {
 namespace fs = std::filesystem;
 namespace {
+
+// The stream that decides which category slots of a scene take a scanned instance.
+constexpr std::uint64_t kScanStreamTag = 0x5CA45;
+// The streams of the clutter placement and of the room around the table.
+constexpr std::uint64_t kClutterStreamTag = 0xC1077E5, kRoomStreamTag = 0x4007;
 
 std::uint64_t splitTag(const std::string& split) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
@@ -37,9 +48,23 @@ struct FrameJob {
 // Turns a rendered frame into files (runs on a worker thread).
 void writeFrame(const FrameJob& job, const SceneCatalog& catalog, const SceneSynthOptions& options) {
   const SceneGroundTruth gt = sceneGroundTruth(catalog, job.layout, job.view, job.images);
-  const SensorImages sensor = options.style == SensorStyle::Clean
-                                  ? applyCleanSensor(job.images)
-                                  : applyRealSensor(job.images, job.view.intrinsics, hashSeeds(job.seed, 0x5E5));
+  // The camera part randomises the real sensor's parameters (and adds flying pixels and the
+  // losses on glossy and transparent objects) and then the camera's effects on the colour, each
+  // from a stream of its own.
+  constexpr std::uint64_t kSensorVariationTag = 0xC5E5, kCameraEffectsTag = 0xCAFE;
+  RealSensorOptions realOptions;
+  if (options.randomization.camera) {
+    Rng sensorRng(hashSeeds(job.seed, kSensorVariationTag));
+    realOptions = sampleRealSensorOptions(job.layout, sensorRng);
+  }
+  SensorImages sensor = options.style == SensorStyle::Clean
+                            ? applyCleanSensor(job.images)
+                            : applyRealSensor(job.images, job.view.intrinsics, hashSeeds(job.seed, 0x5E5), realOptions);
+  if (options.randomization.camera) {
+    const std::uint64_t cameraSeed = hashSeeds(job.seed, kCameraEffectsTag);
+    Rng cameraRng(cameraSeed);
+    sensor.colorBgr = applyCameraEffects(sensor.colorBgr, sampleCameraEffects(cameraRng), hashSeeds(cameraSeed, 1));
+  }
   RgbdFrame frame;
   frame.colorBgr = sensor.colorBgr;
   frame.depthMm = sensor.depthMm;
@@ -69,8 +94,15 @@ SceneSynthStats synthesizeScenes(const std::vector<ShapeInstance>& instances, co
   if (!fs::is_directory(options.sceneDir)) throw InputError(options.sceneDir.string(), "cannot create the scene folder");
   writeIntrinsicsFile(options.sceneDir / "intrinsics.json", options.camera.intrinsics);
 
-  const SceneCatalog catalog =
-      makeSceneCatalog(instances, options.distractorPool, hashSeeds(options.seed, splitTag(options.split), 0xCA7A));
+  const SceneCatalog catalog = [&] {
+    SceneCatalog c =
+        makeSceneCatalog(instances, options.distractorPool, hashSeeds(options.seed, splitTag(options.split), 0xCA7A),
+                         options.randomization.clutter ? kClutterPoolSize : 0);
+    if (!options.scansDir.empty()) addScannedModels(c, loadScannedModels(options.scansDir, options.split));
+    return c;
+  }();
+  SceneLayoutOptions layoutOptions = options.layout;
+  layoutOptions.scanShare = options.scansDir.empty() ? 0.0 : options.scanShare;
   const std::unique_ptr<SceneFrameRenderer> renderer = makeRenderer(catalog, options.camera.intrinsics);
   if (!renderer) throw std::invalid_argument("synthesizeScenes: the renderer factory returned no renderer");
 
@@ -121,9 +153,20 @@ SceneSynthStats synthesizeScenes(const std::vector<ShapeInstance>& instances, co
   try {
     for (int scene = 0; scene < options.scenes; ++scene) {
       const std::uint64_t sSeed = sceneSeed(options.seed, options.split, scene);
-      Rng layoutRng(sSeed);
-      const SceneLayout layout = sampleSceneLayout(catalog, options.layout, layoutRng);
+      Rng layoutRng(sSeed), scanRng(hashSeeds(sSeed, kScanStreamTag));
+      SceneLayout layout = sampleSceneLayout(catalog, layoutOptions, layoutRng, &scanRng);
+      // The randomisation parts (options.randomization) change the layout here, each from its own
+      // stream seeded by sSeed, so that with every part off the layout is the plain generator's.
+      if (options.randomization.clutter) {  // first: the other parts see the extra distractors
+        Rng clutterRng(hashSeeds(sSeed, kClutterStreamTag));
+        addSceneClutter(catalog, SceneClutterOptions(), layout, clutterRng);
+      }
+      if (options.randomization.appearance) randomizeAppearance(layout, catalog, sSeed);
       const double radius = layoutRadiusM(catalog, layout);
+      if (options.randomization.room) {  // after clutter: the room stands beyond the cameras' reach
+        Rng roomRng(hashSeeds(sSeed, kRoomStreamTag));
+        sampleSceneRoom(layout, cameraReachM(radius, options.camera), roomRng);
+      }
       const auto renderStart = std::chrono::steady_clock::now();
       renderer->setLayout(layout);
       stats.renderSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();

@@ -14,6 +14,7 @@
 #include "core/data/scene_camera.h"
 #include "core/data/scene_frame_renderer.h"
 #include "core/data/scene_layout.h"
+#include "core/data/scene_randomization.h"
 #include "core/data/sensor_model.h"
 #include "core/data/shape_instance.h"
 
@@ -26,7 +27,13 @@ struct SceneSynthOptions {
   int views = 1;                   // camera viewpoints per layout
   std::uint64_t seed = 0;
   SensorStyle style = SensorStyle::Clean;
+  SceneRandomization randomization;  // all off: the frames of the plain generator
   int distractorPool = 16;         // distinct distractor shapes per split
+  // A `dtf prepare scans` folder (core/data/scanned_models.h), empty for none: its category scans
+  // of the split take a category slot with probability scanShare (from the scene's own scan
+  // stream), its distractor scans join the distractor pool.
+  std::filesystem::path scansDir;
+  double scanShare = 0.3;
   int workerThreads = 0;           // sensor noise + PNG encoding + writing; 0: cores - 1 (at least 1)
   SceneLayoutOptions layout;
   SceneCameraOptions camera;

@@ -62,8 +62,11 @@ std::vector<Eigen::Vector3f> tableAlbedo(const TriangleMesh& table, const SceneL
   for (const auto& o : layout.objects) {
     const SceneModel& m = sceneModel(catalog, o);
     const double height = m.sizeM.y();
-    shadows.push_back({Eigen::Vector2d(o.positionM.x(), o.positionM.z()) + 0.5 * height * away,
-                       m.footprintRadius * m.scaleM + 0.3 * height * away.norm()});
+    if (layout.light.castShadows)  // the light's own shadow is cast (scene_shadows.h): keep the contact darkening only
+      shadows.push_back({Eigen::Vector2d(o.positionM.x(), o.positionM.z()), 1.1 * m.footprintRadius * m.scaleM});
+    else
+      shadows.push_back({Eigen::Vector2d(o.positionM.x(), o.positionM.z()) + 0.5 * height * away,
+                         m.footprintRadius * m.scaleM + 0.3 * height * away.norm()});
   }
   std::vector<Eigen::Vector3f> albedo(table.vertices.size());
   for (size_t i = 0; i < albedo.size(); ++i) {

@@ -14,7 +14,8 @@ TriangleMesh makeTableMesh(double halfSizeM, int cells);
 TriangleMesh makeFloorMesh(double heightM);
 
 // Per-vertex albedo of the table mesh: wood-like or plain top, darkened under and beside each
-// object in the direction away from the light (a soft, blurred contact shadow).
+// object in the direction away from the light (a soft, blurred contact shadow); when the light
+// casts shadows (SceneLight::castShadows) only the contact darkening under each object.
 std::vector<Eigen::Vector3f> tableAlbedo(const TriangleMesh& table, const SceneLayout& layout, const SceneCatalog& catalog);
 std::vector<Eigen::Vector3f> floorAlbedo(const TriangleMesh& floor, const SceneLayout& layout);
 

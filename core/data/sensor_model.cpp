@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -83,9 +85,9 @@ cv::Mat projectorShadow(const cv::Mat& z, const CameraIntrinsics& k, double base
 }
 
 // Dropout blobs: ragged ellipses (solid core, frayed rim).
-cv::Mat dropoutBlobs(cv::Size size, Rng& rng) {
+cv::Mat dropoutBlobs(cv::Size size, Rng& rng, int maxBlobs) {
   cv::Mat blobs(size, CV_8U, cv::Scalar(0));
-  const int count = static_cast<int>(rng.below(4));
+  const int count = static_cast<int>(rng.below(static_cast<std::uint64_t>(std::max(0, maxBlobs)) + 1));
   for (int b = 0; b < count; ++b) {
     const double cu = rng.uniform(0, size.width), cv0 = rng.uniform(0, size.height);
     const double ra = rng.uniform(4, 25), rb = rng.uniform(4, 25), angle = rng.uniform(0, M_PI);
@@ -99,6 +101,62 @@ cv::Mat dropoutBlobs(cv::Size size, Rng& rng) {
       }
   }
   return blobs;
+}
+
+// The chance (0..1) that a pixel reads nothing because of its material: on glossy objects, around
+// the highlights (pixels clearly brighter than the object's median, weighted by the glossiness),
+// spread and softened into blobs; 1 on the interior (2 px in from the rim) of transparent objects.
+// Empty when no instance is glossy or transparent.
+cv::Mat materialLoss(const cv::Mat& instanceId, const cv::Mat& luminance, const RealSensorOptions& o) {
+  bool any = false;
+  for (int i = 0; i < 256; ++i) any = any || o.glossiness[i] > 0 || o.transparent[i];
+  if (!any || instanceId.empty()) return {};
+  std::array<std::vector<int>, 256> lum;
+  for (int v = 0; v < instanceId.rows; ++v)
+    for (int u = 0; u < instanceId.cols; ++u) {
+      const int id = instanceId.at<std::uint8_t>(v, u);
+      if (o.glossiness[id] > 0) lum[id].push_back(luminance.at<std::uint8_t>(v, u));
+    }
+  std::array<double, 256> median{};
+  for (int i = 0; i < 256; ++i)
+    if (!lum[i].empty()) {
+      std::nth_element(lum[i].begin(), lum[i].begin() + lum[i].size() / 2, lum[i].end());
+      median[i] = lum[i][lum[i].size() / 2] / 255.0;
+    }
+  cv::Mat highlight(instanceId.size(), CV_32F, cv::Scalar(0));
+  for (int v = 0; v < instanceId.rows; ++v)
+    for (int u = 0; u < instanceId.cols; ++u) {
+      const int id = instanceId.at<std::uint8_t>(v, u);
+      if (o.glossiness[id] <= 0) continue;
+      const double l = luminance.at<std::uint8_t>(v, u) / 255.0, threshold = std::max(0.45, median[id] + 0.15);
+      highlight.at<float>(v, u) = static_cast<float>(o.glossiness[id] * std::clamp((l - threshold) / 0.15, 0.0, 1.0));
+    }
+  cv::Mat chance;
+  cv::GaussianBlur(highlight, chance, cv::Size(0, 0), 3.0);
+  chance = cv::min(chance * 3.0, 1.0);
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  for (int i = 0; i < 255; ++i) {
+    if (!o.transparent[i]) continue;
+    cv::Mat inside = instanceId == i;
+    cv::erode(inside, inside, kernel);
+    chance.setTo(1.0, inside);
+  }
+  return chance;
+}
+
+// The depth of the neighbour across a step from (u, v) (the 4-neighbour differing most), 0 when
+// none has a reading.
+float acrossStep(const cv::Mat& z, int u, int v) {
+  const float zc = z.at<float>(v, u);
+  float best = 0, bestGap = 0;
+  const int du[] = {1, -1, 0, 0}, dv[] = {0, 0, 1, -1};
+  for (int i = 0; i < 4; ++i) {
+    const int uu = u + du[i], vv = v + dv[i];
+    if (uu < 0 || vv < 0 || uu >= z.cols || vv >= z.rows) continue;
+    const float zn = z.at<float>(vv, uu);
+    if (zn > 0 && std::fabs(zn - zc) > bestGap) best = zn, bestGap = std::fabs(zn - zc);
+  }
+  return best;
 }
 
 }  // namespace
@@ -135,10 +193,11 @@ SensorImages applyRealSensor(const SceneFrameImages& frame, const CameraIntrinsi
   const int h = z.rows, w = z.cols;
   Rng rng(hashSeeds(seed, 0));
   const cv::Mat theta = incidenceAngles(z, k);
-  const cv::Mat shadow = projectorShadow(z, k, o.baselineM);
-  const cv::Mat blobs = dropoutBlobs(z.size(), rng);
+  const cv::Mat shadow = o.projectorShadows ? projectorShadow(z, k, o.baselineM) : cv::Mat(z.size(), CV_8U, cv::Scalar(0));
+  const cv::Mat blobs = dropoutBlobs(z.size(), rng, o.maxDropoutBlobs);
   cv::Mat luminance;
   cv::cvtColor(frame.colorBgr, luminance, cv::COLOR_BGR2GRAY);
+  const cv::Mat material = materialLoss(frame.instanceId, luminance, o);
   cv::Mat edge(z.size(), CV_8U, cv::Scalar(0));
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
@@ -154,6 +213,9 @@ SensorImages applyRealSensor(const SceneFrameImages& frame, const CameraIntrinsi
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
     for (int v = rows.start; v < rows.end; ++v) {
       Rng r(hashSeeds(seed, 16 + static_cast<std::uint64_t>(v)));
+      // The draws of the options that are off by default come from a stream of their own, so
+      // that the default style's draws stay as they were.
+      Rng extra(hashSeeds(seed, 0x200000 + static_cast<std::uint64_t>(v)));
       for (int u = 0; u < w; ++u) {
         const double t0 = theta.at<float>(v, u);
         const double sigmaL = o.noiseScale * (0.8 + 0.035 * t0 / (kHalfPi - std::min(t0, kHalfPi - 0.05)));
@@ -163,15 +225,24 @@ SensorImages applyRealSensor(const SceneFrameImages& frame, const CameraIntrinsi
         const double zs = z.at<float>(sv, su);
         if (zs < o.minRangeM || zs > o.maxRangeM) continue;
         if (shadow.at<std::uint8_t>(sv, su) || blobs.at<std::uint8_t>(v, u)) continue;
-        if (edge.at<std::uint8_t>(sv, su) && chanceEdge < 0.7) continue;
+        if (!material.empty() && extra.uniform() < material.at<float>(sv, su)) continue;
+        double zr = zs;  // the depth read: a mix of both sides' for a flying pixel
+        if (edge.at<std::uint8_t>(sv, su) && chanceEdge < o.edgeLossChance) {
+          if (o.flyingPixelChance <= 0 || extra.uniform() >= o.flyingPixelChance) continue;
+          const float other = acrossStep(z, su, sv);
+          if (other <= 0) continue;
+          zr = zs + extra.uniform(0.15, 0.85) * (other - zs);
+        }
         const double deg = theta.at<float>(sv, su) * 180.0 / M_PI;
-        if (deg > 84.0 || (deg > 72.0 && chanceAngle < (deg - 72.0) / 12.0)) continue;
+        if (o.grazingLoss && (deg > 84.0 || (deg > 72.0 && chanceAngle < (deg - 72.0) / 12.0))) continue;
         const double lum = luminance.at<std::uint8_t>(sv, su) / 255.0;
-        if (chanceDark < std::clamp((0.14 - lum) / 0.10, 0.0, 1.0)) continue;
-        double zn = zs + o.noiseScale * axialNoiseSigmaM(zs, theta.at<float>(sv, su)) * noise;
+        if (o.darkLoss && chanceDark < std::clamp((0.14 - lum) / 0.10, 0.0, 1.0)) continue;
+        double zn = zr + o.noiseScale * axialNoiseSigmaM(zr, theta.at<float>(sv, su)) * noise;
         if (zn <= 0) continue;
-        const double disparity = std::max(o.disparityStepPx, std::round(fb / zn / o.disparityStepPx) * o.disparityStepPx);
-        zn = fb / disparity;
+        if (o.quantize) {
+          const double disparity = std::max(o.disparityStepPx, std::round(fb / zn / o.disparityStepPx) * o.disparityStepPx);
+          zn = fb / disparity;
+        }
         out.depthMm.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::min(65535L, std::lround(zn * 1000.0)));
       }
     }

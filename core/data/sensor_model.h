@@ -19,9 +19,13 @@
 //   - in random dropout blobs (0-3 ragged ellipses of 4-25 px radius, for specular spots and
 //     IR interference), and outside the 0.25-4 m range;
 // and what remains is quantised in disparity (1/8 px steps, as the sensor reports it) and then
-// in millimetres. Colour gets a small white-balance / exposure change, a slight Gaussian blur
+// in millimetres. RealSensorOptions can switch each of these off, and add what the defaults leave
+// out: flying pixels at steps, depth lost on glossy highlights and transparent objects (the
+// generator turns these on, with the noise parameters drawn per frame, when it randomises the
+// camera: core/data/sensor_randomization.h). Colour gets a small white-balance / exposure change, a slight Gaussian blur
 // (sigma 0.8 px) and per-pixel noise (sigma 2-4 grey levels, growing with brightness).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -42,6 +46,21 @@ struct RealSensorOptions {
   double minRangeM = 0.25, maxRangeM = 4.0;
   double noiseScale = 1.0;           // multiplies both noise sigmas
   double colorBlurSigmaPx = 0.8;
+  // Switches of the losses and of the quantisation; the defaults are the style as it always was,
+  // and with noiseScale 0, every loss off and quantize false the depth is the clean style's.
+  bool quantize = true;              // disparity steps (off: rounded to millimetres only)
+  bool projectorShadows = true;
+  double edgeLossChance = 0.7;       // chance that a pixel at a depth step reads nothing
+  bool grazingLoss = true, darkLoss = true;
+  int maxDropoutBlobs = 3;           // 0..maxDropoutBlobs random blobs a frame
+  // Of the step pixels that would read nothing, the fraction that reads a mix of the two sides'
+  // depths instead (flying pixels: the sensor's correlation window straddles the step).
+  double flyingPixelChance = 0.0;
+  // Per instance id (the mask's values): how glossy the surface is (0..1: depth is lost in
+  // ragged blobs around its bright highlights, as the projected pattern is washed out there) and
+  // whether it is transparent-like (no depth on its interior, the rim kept).
+  std::array<float, 256> glossiness{};
+  std::array<bool, 256> transparent{};
 };
 
 // The clean style: exact depth rounded to mm (0 stays 0), colour unchanged.

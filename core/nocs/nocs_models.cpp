@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "core/data/random.h"
 #include "core/geometry/mesh_orientation.h"
 #include "core/geometry/vertex_normals.h"
+#include "core/io/mesh_file.h"
 #include "core/io/obj_textured_mesh.h"
 
 namespace dtf {
@@ -165,11 +167,18 @@ Eigen::Vector3d categoryFront(Category c) {
 
 // The model's mesh as read (compacted) under its name and category, with the reader's warnings;
 // the canonical frame is the caller's to make.
+// A .ply (the coloured scans of `dtf prepare scans`, assets/real_scans) is read as a plain mesh.
 PreparedInstance readModelMesh(const std::string& name, Category category, const fs::path& objFile) {
-  TexturedObj obj = readTexturedObj(objFile);
   PreparedInstance out;
   out.name = name;
   out.category = category;
+  std::string extension = objFile.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".ply") {
+    out.canonicalMesh = compactMesh(readTriangleMesh(objFile));
+    return out;
+  }
+  TexturedObj obj = readTexturedObj(objFile);
   out.warnings = std::move(obj.warnings);
   out.canonicalMesh = compactMesh(obj.mesh);
   return out;

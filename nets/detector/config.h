@@ -45,6 +45,15 @@ struct DetectorConfig {
   double learningRate = 2e-3;
   double learningRateFinalFactor = 0.1;  // cosine decay to this fraction of learningRate
   double colorJitter = 0.15;             // per-channel gain and offset amplitude
+  // Colour augmentations beyond the jitter, so that the detector does not lean on colour where real
+  // photographs differ from the generator (each 0 = off, and then draws nothing: an older config
+  // trains exactly as before). Per training image, in this order: contrast and saturation scaled by
+  // 1 + U(-a, a); with probability greyProbability the luminance in all three channels; with
+  // colorDropoutProbability the colour replaced by mid-grey, which leaves depth alone to decide;
+  // Gaussian pixel noise of sigma U(0, colorNoiseSigma) (0..1 units).
+  double contrastJitter = 0.0, saturationJitter = 0.0;
+  double greyProbability = 0.0, colorDropoutProbability = 0.0;
+  double colorNoiseSigma = 0.0;
   int seed = 1;
   int logEvery = 20;
   int checkpointEvery = 200;

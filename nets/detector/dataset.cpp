@@ -1,5 +1,6 @@
 #include "nets/detector/dataset.h"
 
+#include <ATen/CPUGeneratorImpl.h>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -123,6 +124,46 @@ torch::Tensor depthInput(const cv::Mat& depthMm, const DetectorConfig& config) {
   return torch::cat({(d - config.depthMeanM) / config.depthStdM * valid, valid}, 0);
 }
 
+namespace {
+
+// The augmentations of DetectorConfig after the jitter, on one normalised colour input [3, H, W].
+torch::Tensor augmentColor(torch::Tensor c, const DetectorConfig& config, std::mt19937& rng) {
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), uniform01(0.0f, 1.0f);
+  auto x = c * 0.25 + 0.5;  // back to 0..1
+  // BGR luminance weights (Rec. 601).
+  auto luminance = [](const torch::Tensor& bgr) { return (0.114 * bgr[0] + 0.587 * bgr[1] + 0.299 * bgr[2]).unsqueeze(0); };
+  bool changed = false;
+  if (config.contrastJitter > 0) {
+    const float k = 1 + static_cast<float>(config.contrastJitter) * unit(rng);
+    x = (x - x.mean()) * k + x.mean();
+    changed = true;
+  }
+  if (config.saturationJitter > 0) {
+    const float k = 1 + static_cast<float>(config.saturationJitter) * unit(rng);
+    auto y = luminance(x);
+    x = (x - y) * k + y;
+    changed = true;
+  }
+  if (config.greyProbability > 0 && uniform01(rng) < config.greyProbability) {
+    x = luminance(x).expand({3, x.size(1), x.size(2)}).clone();
+    changed = true;
+  }
+  if (config.colorDropoutProbability > 0 && uniform01(rng) < config.colorDropoutProbability) {
+    x = torch::full_like(x, 0.5);
+    changed = true;
+  }
+  if (config.colorNoiseSigma > 0) {
+    const float sigma = static_cast<float>(config.colorNoiseSigma) * uniform01(rng);
+    // The noise from the same generator, so that a run stays deterministic per step.
+    auto gen = at::detail::createCPUGenerator(static_cast<std::uint64_t>(rng()));
+    x = x + sigma * at::normal(0.0, 1.0, x.sizes(), gen);
+    changed = true;
+  }
+  return changed ? (x.clamp(0, 1) - 0.5) / 0.25 : c;
+}
+
+}  // namespace
+
 DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
                                 std::mt19937* rng, torch::Device device) {
   std::vector<torch::Tensor> color, depth, heat, codes, weight, seg;
@@ -136,6 +177,7 @@ DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames,
       auto offset = torch::tensor({0.5f * j * unit(*rng), 0.5f * j * unit(*rng), 0.5f * j * unit(*rng)}).view({3, 1, 1});
       c = (((c * 0.25 + 0.5) * gain + offset).clamp(0, 1) - 0.5) / 0.25;
     }
+    if (rng) c = augmentColor(c, config, *rng);
     color.push_back(c);
     depth.push_back(depthInput(f->depthMm, config));
     auto t = makeDetectorTargets(f->instances, config.outputWidth(), config.outputHeight(), config.codeSize,

@@ -61,7 +61,8 @@ struct DetectorBatch {
   torch::Tensor segmentation;             // [B, 1, H, W]
 };
 
-// rng: colour jitter (per-channel gain and offset of amplitude config.colorJitter); null = none.
+// rng: colour jitter (per-channel gain and offset of amplitude config.colorJitter) and the other
+// colour augmentations of the config; null = none.
 DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
                                 std::mt19937* rng, torch::Device device);
 

@@ -1,0 +1,118 @@
+#include "core/nocs/scan_preparation.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/geometry/mesh_orientation.h"
+#include "core/geometry/vertex_normals.h"
+#include "core/io/mesh_decimation.h"
+#include "core/io/obj_textured_mesh.h"
+
+namespace dtf {
+namespace {
+
+Eigen::Vector3d axisVector(MeshAxis axis) {
+  switch (axis) {
+    case MeshAxis::PlusX: return Eigen::Vector3d::UnitX();
+    case MeshAxis::MinusX: return -Eigen::Vector3d::UnitX();
+    case MeshAxis::PlusY: return Eigen::Vector3d::UnitY();
+    case MeshAxis::MinusY: return -Eigen::Vector3d::UnitY();
+    case MeshAxis::PlusZ: return Eigen::Vector3d::UnitZ();
+    case MeshAxis::MinusZ: return -Eigen::Vector3d::UnitZ();
+  }
+  return Eigen::Vector3d::UnitY();
+}
+
+// Only the vertices some triangle uses (scans carry stray ones that would widen the box).
+TriangleMesh usedVertices(const TriangleMesh& in) {
+  std::vector<int> remap(in.vertices.size(), -1);
+  TriangleMesh out;
+  for (const auto& t : in.triangles)
+    for (int c = 0; c < 3; ++c) remap[t[c]] = 0;
+  for (size_t i = 0; i < in.vertices.size(); ++i) {
+    if (remap[i] < 0) continue;
+    remap[i] = static_cast<int>(out.vertices.size());
+    out.vertices.push_back(in.vertices[i]);
+    out.colors.push_back(in.colors[i]);
+  }
+  for (const auto& t : in.triangles) out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
+  return out;
+}
+
+}  // namespace
+
+Eigen::Matrix3d scanRotation(const ScannedModelRef& model) {
+  const Eigen::Vector3d up = axisVector(model.up);
+  Eigen::Matrix3d R;
+  if (model.front) {
+    const Eigen::Vector3d front = axisVector(*model.front);
+    if (std::abs(front.dot(up)) > 0.5)
+      throw InputError(model.name, "front axis " + meshAxisName(*model.front) + " is parallel to the up axis " +
+                                       meshAxisName(model.up));
+    const Eigen::Vector3d target =
+        model.category == Category::Mug ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+    Eigen::Matrix3d file, canonical;
+    file << up, front, up.cross(front);
+    canonical << Eigen::Vector3d::UnitY(), target, Eigen::Vector3d::UnitY().cross(target);
+    R = canonical * file.transpose();
+  } else if (up.dot(Eigen::Vector3d::UnitY()) < -0.5) {
+    R = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  } else {
+    R = Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
+  return R.array().round().matrix();
+}
+
+PreparedScan prepareScan(const ScannedModelRef& model, int targetFaces) {
+  if (!(model.unitsPerMetre > 0) || !std::isfinite(model.unitsPerMetre))
+    throw InputError(model.name, "units per metre must be a positive number");
+  const Eigen::Matrix3d R = scanRotation(model) / model.unitsPerMetre;
+  TexturedObj obj = readTexturedObj(model.objFile);
+  PreparedScan out;
+  out.warnings = std::move(obj.warnings);
+  out.sourceFaces = static_cast<int>(obj.mesh.triangles.size());
+  for (size_t f = 0; f < obj.mesh.triangles.size() && !out.textured; ++f) {
+    const int m = f < obj.triangleMaterials.size() ? obj.triangleMaterials[f] : -1;
+    out.textured = m >= 0 && !obj.materials[m].texture.empty() && obj.triangleTexcoords[f].minCoeff() >= 0;
+  }
+  obj.mesh.colors = bakeVertexColors(obj);
+  TriangleMesh mesh = usedVertices(obj.mesh);
+  for (auto& v : mesh.vertices) v = (R * v.cast<double>()).cast<float>();
+  mesh = decimateMesh(mesh, targetFaces, model.objFile.string());
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  if (mesh.triangles.empty() || !((hi - lo).norm() > 0))
+    throw InputError(model.objFile.string(), "nothing is left of the mesh after decimation");
+  const Eigen::Vector3f centre = 0.5f * (lo + hi);
+  for (auto& v : mesh.vertices) v -= centre;
+  orientFacetsOutward(mesh);
+  mesh.normals = computeVertexNormals(mesh);
+  out.extentsM = (hi - lo).cast<double>();
+  out.mesh = std::move(mesh);
+  return out;
+}
+
+int writeScanInstances(const std::filesystem::path& dir, Split split, const std::filesystem::path& scansDir,
+                       const std::string& sceneSplit, const MeshInstanceOptions& options) {
+  int written = 0;
+  for (const ScanIndexEntry& e : readScanIndex(scansDir)) {
+    if (e.category == Category::Distractor || e.split != scanSplitOf(sceneSplit)) continue;
+    // The PLY is in the canonical frame already (y up, handle +x): only centring and scaling
+    // remain, as sceneModelFromScan does them.
+    ScannedModelRef ref;
+    ref.name = e.name;
+    ref.category = e.category;
+    ref.objFile = scansDir / e.file;
+    ref.up = MeshAxis::PlusY;
+    if (e.category == Category::Mug) ref.front = MeshAxis::PlusX;
+    writeMeshInstance(dir, split, prepareScannedMeshInstance(ref, options));
+    ++written;
+  }
+  return written;
+}
+
+}  // namespace dtf
