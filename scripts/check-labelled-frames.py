@@ -6,7 +6,10 @@ captures of the project's checks have it: {"NNNN": {"main_object": {"category": 
 A frame whose main object has a category passes when a detection of that category with a score
 of at least --min-score has the labelled pixel in its mask. A frame whose main object has none
 passes when no detection at that score covers the pixel. Every other confident detection is
-listed, so that a reader can say which are unlabelled objects of the background.
+listed, so that a reader can say which are unlabelled objects of the background. A detection the
+pipeline dropped before the pose (no valid depth under its mask, or a distractor by the point
+classifier: "dropped" in RESULT.json) is no output object: it is listed apart and passes or fails
+nothing.
 
 Only the standard library: the masks are the 8-bit greyscale PNGs dtf writes."""
 import argparse
@@ -70,9 +73,12 @@ def main():
         result = json.loads(result_file.read_text())
         u, v = label["main_object"]["uv"]
         want = label["main_object"]["category"]
-        on_pixel, others = [], []
+        on_pixel, others, dropped = [], [], []
         for k, obj in enumerate(result["objects"]):
             if obj["score"] < args.min_score:
+                continue
+            if "dropped" in obj:
+                dropped.append(f'{obj["category"]} {obj["score"]:.2f} ({obj["dropped"]})')
                 continue
             mask = read_grey_png(Path(args.results) / f"{frame}_mask_{k}.png")
             entry = f'{obj["category"]} {obj["score"]:.2f} at ({obj["center_px"][0]:.0f}, {obj["center_px"][1]:.0f})'
@@ -83,7 +89,8 @@ def main():
             ok = not on_pixel
         passed += ok
         print(f'{frame} main object {want or "none"}: {"pass" if ok else "FAIL"}; '
-              f'on it: {[e for _, e in on_pixel] or "nothing"}; elsewhere: {[e for _, e in others] or "nothing"}')
+              f'on it: {[e for _, e in on_pixel] or "nothing"}; elsewhere: {[e for _, e in others] or "nothing"}'
+              + (f'; dropped before the pose: {dropped}' if dropped else ''))
     print(f"{passed} of {len(labels)} frames pass (score >= {args.min_score})")
 
 

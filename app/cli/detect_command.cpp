@@ -106,6 +106,20 @@ std::vector<std::unique_ptr<OwnedPoseStage>> makeStages(const DetectArgs& a) {
   return stages;
 }
 
+// What the overlay draws: the objects as the pipeline gives them (the point classifier's category
+// and score where it ran), without those it dropped (no depth under the mask, or a distractor).
+std::vector<nets::Detection> finalDetections(const std::vector<nets::Detection>& dets, const nlohmann::json& objects) {
+  std::vector<nets::Detection> out;
+  for (size_t k = 0; k < dets.size() && k < objects.size(); ++k) {
+    if (objects[k].contains("dropped")) continue;
+    nets::Detection d = dets[k];
+    if (const auto c = categoryFromName(objects[k]["category"].get<std::string>())) d.category = *c;
+    d.score = objects[k]["score"].get<float>();
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -183,7 +197,7 @@ void runDetect(DetectArgs a) {
     }
   }
   t0 = std::chrono::steady_clock::now();
-  if (!a.overlay.empty()) writePng(a.overlay, nets::drawDetections(frame.colorBgr, dets));
+  if (!a.overlay.empty()) writePng(a.overlay, nets::drawDetections(frame.colorBgr, finalDetections(dets, objects)));
   writeMs += msSince(t0);
   // Up to the result file's own write, which cannot hold its own time.
   timingJson["write"] = writeMs;
@@ -221,7 +235,7 @@ CLI::App* addDetectCommand(CLI::App& app, SettingsProbe probe) {
   cmd->get_option("--pose")->description(
       "pose model folder (adds R, t, size per object when it exists; default: the shipped one)");
   addRenamedOption(cmd, "--model", "--detector");
-  cmd->add_option("--overlay", args->overlay, "also write a PNG with masks, peaks and categories drawn");
+  cmd->add_option("--overlay", args->overlay, "also write a PNG with the objects' masks, peaks, categories and scores as the pipeline gives them (objects it dropped left out)");
   addDeviceOption(cmd, args->device);
   addThreadsOption(cmd, args->threads);
   options::addPipelineFlags(cmd, args->pipeline);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/data/grid_triangles.h"
 #include "core/data/scene_appearance.h"
 #include "core/data/scene_layout.h"
 
@@ -52,17 +53,7 @@ void addGrid(RoomSurface& s, const Eigen::Vector3f& origin, const Eigen::Vector3
       s.albedo.push_back(albedo(u, v, p).cwiseMax(0.0f).cwiseMin(1.0f));
     }
   const bool flip = uDir.cross(vDir).dot(normal) < 0;
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const int a = base + j * (nu + 1) + i, b = a + 1, c = a + nu + 1, d = c + 1;
-      if (!flip) {
-        m.triangles.emplace_back(a, b, d);
-        m.triangles.emplace_back(a, d, c);
-      } else {
-        m.triangles.emplace_back(a, d, b);
-        m.triangles.emplace_back(a, c, d);
-      }
-    }
+  appendGridTriangles(m, base, nu, nv, flip);
 }
 
 Eigen::Vector3f mix(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float w) { return (1.0f - w) * a + w * b; }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/data/grid_triangles.h"
 namespace dtf {
 namespace {
 
@@ -16,17 +17,7 @@ void addGrid(TriangleMesh& m, const Eigen::Vector3f& origin, const Eigen::Vector
       m.normals.push_back(normal);
     }
   const bool flip = du.cross(dv).dot(normal) < 0;
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const int a = base + j * (nu + 1) + i, b = a + 1, c = a + nu + 1, d = c + 1;
-      if (!flip) {
-        m.triangles.emplace_back(a, b, d);
-        m.triangles.emplace_back(a, d, c);
-      } else {
-        m.triangles.emplace_back(a, d, b);
-        m.triangles.emplace_back(a, c, d);
-      }
-    }
+  appendGridTriangles(m, base, nu, nv, flip);
 }
 
 }  // namespace

@@ -316,9 +316,7 @@ const std::string& meshAxisName(MeshAxis axis) {
   return names.at(static_cast<size_t>(axis));
 }
 
-PreparedInstance prepareScannedMeshInstance(const ScannedModelRef& model, const MeshInstanceOptions& options) {
-  if (!(model.unitsPerMetre > 0) || !std::isfinite(model.unitsPerMetre))
-    throw InputError(model.name, "units per metre must be a positive number");
+Eigen::Matrix3d scanRotation(const ScannedModelRef& model) {
   const Eigen::Vector3d up = axisVector(model.up);
   Eigen::Matrix3d R;
   if (model.front) {
@@ -337,7 +335,13 @@ PreparedInstance prepareScannedMeshInstance(const ScannedModelRef& model, const 
     // The smallest turn that takes up to +y (the identity when it already is).
     R = Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitY()).toRotationMatrix();
   }
-  R = R.array().round().matrix();  // axis to axis: exact 0 / +-1 entries
+  return R.array().round().matrix();  // axis to axis: exact 0 / +-1 entries
+}
+
+PreparedInstance prepareScannedMeshInstance(const ScannedModelRef& model, const MeshInstanceOptions& options) {
+  if (!(model.unitsPerMetre > 0) || !std::isfinite(model.unitsPerMetre))
+    throw InputError(model.name, "units per metre must be a positive number");
+  const Eigen::Matrix3d R = scanRotation(model);
 
   PreparedInstance out = readModelMesh(model.name, model.category, model.objFile);
   transform(out.canonicalMesh, R / model.unitsPerMetre);

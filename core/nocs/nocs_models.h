@@ -82,6 +82,11 @@ struct ScannedModelRef {
   std::optional<MeshAxis> front;
   double unitsPerMetre = 1;          // 1 for metres, 1000 for millimetres
 };
+// The rotation from a scanned model's file axes to the canonical frame: up to +y and, when the
+// front is given, the front to the category's (+x for a mug's handle, +z otherwise); the smallest
+// turn to +y without a front. Axis to axis, so every entry is exactly 0 or +-1. Throws InputError
+// when the front is parallel to up.
+Eigen::Matrix3d scanRotation(const ScannedModelRef& model);
 // Same steps and output as prepareMeshInstance (metricSize = the tight box in metres after the
 // turn to y up). Throws InputError naming the file, or naming the model when front is parallel to up.
 PreparedInstance prepareScannedMeshInstance(const ScannedModelRef& model, const MeshInstanceOptions& options);

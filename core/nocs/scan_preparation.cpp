@@ -12,17 +12,6 @@
 namespace dtf {
 namespace {
 
-Eigen::Vector3d axisVector(MeshAxis axis) {
-  switch (axis) {
-    case MeshAxis::PlusX: return Eigen::Vector3d::UnitX();
-    case MeshAxis::MinusX: return -Eigen::Vector3d::UnitX();
-    case MeshAxis::PlusY: return Eigen::Vector3d::UnitY();
-    case MeshAxis::MinusY: return -Eigen::Vector3d::UnitY();
-    case MeshAxis::PlusZ: return Eigen::Vector3d::UnitZ();
-    case MeshAxis::MinusZ: return -Eigen::Vector3d::UnitZ();
-  }
-  return Eigen::Vector3d::UnitY();
-}
 
 // Only the vertices some triangle uses (scans carry stray ones that would widen the box).
 TriangleMesh usedVertices(const TriangleMesh& in) {
@@ -41,28 +30,6 @@ TriangleMesh usedVertices(const TriangleMesh& in) {
 }
 
 }  // namespace
-
-Eigen::Matrix3d scanRotation(const ScannedModelRef& model) {
-  const Eigen::Vector3d up = axisVector(model.up);
-  Eigen::Matrix3d R;
-  if (model.front) {
-    const Eigen::Vector3d front = axisVector(*model.front);
-    if (std::abs(front.dot(up)) > 0.5)
-      throw InputError(model.name, "front axis " + meshAxisName(*model.front) + " is parallel to the up axis " +
-                                       meshAxisName(model.up));
-    const Eigen::Vector3d target =
-        model.category == Category::Mug ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
-    Eigen::Matrix3d file, canonical;
-    file << up, front, up.cross(front);
-    canonical << Eigen::Vector3d::UnitY(), target, Eigen::Vector3d::UnitY().cross(target);
-    R = canonical * file.transpose();
-  } else if (up.dot(Eigen::Vector3d::UnitY()) < -0.5) {
-    R = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  } else {
-    R = Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  }
-  return R.array().round().matrix();
-}
 
 PreparedScan prepareScan(const ScannedModelRef& model, int targetFaces) {
   if (!(model.unitsPerMetre > 0) || !std::isfinite(model.unitsPerMetre))

@@ -36,8 +36,4 @@ PreparedScan prepareScan(const ScannedModelRef& model, int targetFaces);
 int writeScanInstances(const std::filesystem::path& dir, Split split, const std::filesystem::path& scansDir,
                        const std::string& sceneSplit, const MeshInstanceOptions& options);
 
-// The rotation that takes the file's up to +y and its front (when given) to the category's front
-// (+x for mugs, +z otherwise); axis to axis, so its entries are exactly 0 and +-1.
-Eigen::Matrix3d scanRotation(const ScannedModelRef& model);
-
 }  // namespace dtf
