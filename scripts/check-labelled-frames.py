@@ -14,47 +14,16 @@ nothing.
 Only the standard library: the masks are the 8-bit greyscale PNGs dtf writes."""
 import argparse
 import json
-import struct
 import sys
-import zlib
 from pathlib import Path
+
+from png_read import read_png
 
 
 def read_grey_png(path):
-    data = Path(path).read_bytes()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        sys.exit(f"{path}: not a PNG file")
-    pos, idat, width, height = 8, b"", 0, 0
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            if depth != 8 or colour != 0:
-                sys.exit(f"{path}: expected an 8-bit greyscale PNG (depth {depth}, colour type {colour})")
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw = zlib.decompress(idat)
-    rows, prev, stride = [], bytearray(width), width + 1
-    for y in range(height):
-        f, line = raw[y * stride], bytearray(raw[y * stride + 1:(y + 1) * stride])
-        for x in range(width):
-            a = line[x - 1] if x else 0
-            b = prev[x]
-            c = prev[x - 1] if x else 0
-            if f == 1:
-                line[x] = (line[x] + a) & 255
-            elif f == 2:
-                line[x] = (line[x] + b) & 255
-            elif f == 3:
-                line[x] = (line[x] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line)
-        prev = line
+    _, _, channels, rows = read_png(path)
+    if channels != 1:
+        sys.exit(f"{path}: expected a greyscale mask")
     return rows
 
 

@@ -83,24 +83,6 @@ uint64_t nameHash(const std::string& name) {
   return h;
 }
 
-// Keeps only the vertices some triangle uses (ShapeNet files carry stray ones, which would
-// otherwise widen the tight box), in their file order.
-TriangleMesh compactMesh(const TriangleMesh& in) {
-  std::vector<int> remap(in.vertices.size(), -1);
-  TriangleMesh out;
-  const bool colored = in.colors.size() == in.vertices.size();
-  for (const auto& t : in.triangles)
-    for (int c = 0; c < 3; ++c) remap[t[c]] = 0;
-  for (size_t i = 0; i < in.vertices.size(); ++i) {
-    if (remap[i] < 0) continue;
-    remap[i] = static_cast<int>(out.vertices.size());
-    out.vertices.push_back(in.vertices[i]);
-    if (colored) out.colors.push_back(in.colors[i]);
-  }
-  out.triangles.reserve(in.triangles.size());
-  for (const auto& t : in.triangles) out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
-  return out;
-}
 
 void boxOf(const TriangleMesh& mesh, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
@@ -185,6 +167,23 @@ PreparedInstance readModelMesh(const std::string& name, Category category, const
 }
 
 }  // namespace
+
+TriangleMesh compactMesh(const TriangleMesh& in) {
+  std::vector<int> remap(in.vertices.size(), -1);
+  TriangleMesh out;
+  const bool colored = in.colors.size() == in.vertices.size();
+  for (const auto& t : in.triangles)
+    for (int c = 0; c < 3; ++c) remap[t[c]] = 0;
+  for (size_t i = 0; i < in.vertices.size(); ++i) {
+    if (remap[i] < 0) continue;
+    remap[i] = static_cast<int>(out.vertices.size());
+    out.vertices.push_back(in.vertices[i]);
+    if (colored) out.colors.push_back(in.colors[i]);
+  }
+  out.triangles.reserve(in.triangles.size());
+  for (const auto& t : in.triangles) out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
+  return out;
+}
 
 std::optional<Category> categoryFromShapeNetSynset(const std::string& synset) {
   for (int i = 0; i < kNumCategories; ++i)

@@ -63,6 +63,11 @@ struct MeshInstanceOptions {
 // whose diagonal differs from the mesh's own by more than 5 %.
 PreparedInstance prepareMeshInstance(const NocsModelRef& model, const MeshInstanceOptions& options);
 
+// The mesh with only the vertices some triangle uses, in their file order, colours kept when
+// every vertex has one: ShapeNet files and scans carry stray vertices, which would widen the
+// tight box.
+TriangleMesh compactMesh(const TriangleMesh& in);
+
 // The six axis directions a mesh file's "up" (and "front") can point along.
 enum class MeshAxis { PlusX, MinusX, PlusY, MinusY, PlusZ, MinusZ };
 // "+x", "-x", "+y", "-y", "+z", "-z" (also "x", "y", "z" for the plus ones); nullopt for others.

@@ -10,26 +10,6 @@
 #include "core/io/obj_textured_mesh.h"
 
 namespace dtf {
-namespace {
-
-
-// Only the vertices some triangle uses (scans carry stray ones that would widen the box).
-TriangleMesh usedVertices(const TriangleMesh& in) {
-  std::vector<int> remap(in.vertices.size(), -1);
-  TriangleMesh out;
-  for (const auto& t : in.triangles)
-    for (int c = 0; c < 3; ++c) remap[t[c]] = 0;
-  for (size_t i = 0; i < in.vertices.size(); ++i) {
-    if (remap[i] < 0) continue;
-    remap[i] = static_cast<int>(out.vertices.size());
-    out.vertices.push_back(in.vertices[i]);
-    out.colors.push_back(in.colors[i]);
-  }
-  for (const auto& t : in.triangles) out.triangles.emplace_back(remap[t[0]], remap[t[1]], remap[t[2]]);
-  return out;
-}
-
-}  // namespace
 
 PreparedScan prepareScan(const ScannedModelRef& model, int targetFaces) {
   if (!(model.unitsPerMetre > 0) || !std::isfinite(model.unitsPerMetre))
@@ -44,7 +24,7 @@ PreparedScan prepareScan(const ScannedModelRef& model, int targetFaces) {
     out.textured = m >= 0 && !obj.materials[m].texture.empty() && obj.triangleTexcoords[f].minCoeff() >= 0;
   }
   obj.mesh.colors = bakeVertexColors(obj);
-  TriangleMesh mesh = usedVertices(obj.mesh);
+  TriangleMesh mesh = compactMesh(obj.mesh);
   for (auto& v : mesh.vertices) v = (R * v.cast<double>()).cast<float>();
   mesh = decimateMesh(mesh, targetFaces, model.objFile.string());
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
