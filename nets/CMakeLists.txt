@@ -3,6 +3,7 @@
 # each other; tests/layers.cmake checks it). A precompiled header keeps each file's compile time
 # reasonable (torch.h is heavy).
 file(GLOB DTF_NETS_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/distributed/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/training/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pointnet/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp

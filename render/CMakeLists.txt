@@ -7,12 +7,12 @@ file(GLOB DTF_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 dtf_embed_shaders(DTF_EMBEDDED_SHADERS ${DTF_SHADERS})
 add_library(dtf_render STATIC ${DTF_RENDER_SOURCES} ${DTF_EMBEDDED_SHADERS})
 target_include_directories(dtf_render PUBLIC ${PROJECT_SOURCE_DIR})
-# Dear ImGui's backends are compiled from Debian's example sources (imgui_*_backend.cpp include them).
+# Dear ImGui's OpenGL3 renderer backend is compiled from Debian's example sources
+# (imgui_opengl3_backend.cpp includes it, without our warnings). The GLFW platform side is the
+# project's own (imgui_glfw_backend.cpp: its input queue keeps every key press at any frame rate).
 set(DTF_IMGUI_BACKEND_SOURCES /usr/share/doc/libimgui-dev/examples/backends)
 target_include_directories(dtf_render PUBLIC /usr/include/imgui/backends PRIVATE ${DTF_IMGUI_BACKEND_SOURCES})
-set_source_files_properties(
-  ${CMAKE_CURRENT_SOURCE_DIR}/imgui_opengl3_backend.cpp ${CMAKE_CURRENT_SOURCE_DIR}/imgui_glfw_backend.cpp
-  PROPERTIES COMPILE_OPTIONS "-w")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/imgui_opengl3_backend.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(dtf_render
   PUBLIC dtf_core glfw PkgConfig::IMGUI
   PRIVATE OpenGL::EGL ${CMAKE_DL_LIBS})

@@ -2,6 +2,7 @@
 // in xvfb-run). The scene still renders into an OffscreenRenderer, blitted to the window.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "render/gl_context.h"
 
@@ -24,6 +25,12 @@ class GlfwWindow final : public GlContext {
   void swapBuffers();
   // Size of the default framebuffer in pixels (differs from the window size on HiDPI screens).
   void framebufferSize(int* width, int* height) const;
+  // The paths dropped onto the window (glfwSetDropCallback) since the last call, one list per
+  // drop, in the order dropped.
+  std::vector<std::vector<std::string>> takeDroppedPaths();
+  // The monitor's content scale for this window (1 on a 96 dpi screen, 2 on a typical HiDPI one).
+  float contentScale() const { return windowContentScale(window_); }
+  static float windowContentScale(GLFWwindow* window);
 
  private:
   GLFWwindow* window_ = nullptr;

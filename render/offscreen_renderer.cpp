@@ -1,7 +1,10 @@
 #include "render/offscreen_renderer.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <opencv2/core.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "render/box_edges.h"
 #include "render/gl_api.h"
@@ -46,7 +49,8 @@ void OffscreenRenderer::clear() {
   targets_->bindAll();
   gl::DepthMask(GL_TRUE);
   gl::Disable(GL_SCISSOR_TEST);
-  const GLfloat color[4] = {background_.x(), background_.y(), background_.z(), 1.f};
+  GLfloat color[4] = {background_.x(), background_.y(), background_.z(), 1.f};
+  if (transparentBackground_) color[0] = color[1] = color[2] = color[3] = 0.f;
   const GLfloat zero[4] = {0.f, 0.f, 0.f, 0.f};
   const GLint noId[4] = {-1, 0, 0, 0};
   const GLfloat farDepth = 1.f;
@@ -93,9 +97,9 @@ void OffscreenRenderer::drawPoints(GpuPointCloud& cloud, const Eigen::Matrix4f& 
   pointsProgram_.use();
   pointsProgram_.set("modelToCamera", modelToCamera);
   pointsProgram_.set("projection", projection_);
-  pointsProgram_.set("pointSize", pointSizePx);
+  pointsProgram_.set("pointSize", pointSizePx * pixelScale_);
   pointsProgram_.set("objectId", id);
-  pointsProgram_.set("roundPoints", pointSizePx > 2.5f ? 1 : 0);  // small sprites stay square
+  pointsProgram_.set("roundPoints", pointSizePx > 2.5f ? 1 : 0);  // small sprites stay square (at 1x)
   setColorOverride(pointsProgram_, color);
   cloud.bindForDraw();
   gl::DrawArrays(GL_POINTS, 0, cloud.size());
@@ -110,7 +114,7 @@ void OffscreenRenderer::drawLines(GpuLines& lines, const Eigen::Matrix4f& modelT
   linesProgram_.set("modelToCamera", modelToCamera);
   linesProgram_.set("projection", projection_);
   linesProgram_.set("viewportSize", Eigen::Vector2f(targets_->width(), targets_->height()));
-  linesProgram_.set("lineWidth", widthPx);
+  linesProgram_.set("lineWidth", widthPx * pixelScale_);
   linesProgram_.set("objectId", id);
   linesProgram_.set("roundPoints", 0);
   setColorOverride(linesProgram_, color);
@@ -132,6 +136,13 @@ cv::Mat OffscreenRenderer::readColor() {
   return image;
 }
 
+cv::Mat OffscreenRenderer::readColorAlpha() {
+  cv::Mat image(targets_->height(), targets_->width(), CV_8UC4);
+  targets_->read(kColorTarget, GL_BGRA, GL_UNSIGNED_BYTE, image.data);
+  cv::flip(image, image, 0);
+  return image;
+}
+
 cv::Mat OffscreenRenderer::readDepthMetres() {
   cv::Mat image(targets_->height(), targets_->width(), CV_32F);
   targets_->read(kCameraZTarget, GL_RED, GL_FLOAT, image.data);
@@ -144,6 +155,13 @@ cv::Mat OffscreenRenderer::readIds() {
   targets_->read(kIdTarget, GL_RED_INTEGER, GL_INT, image.data);
   cv::flip(image, image, 0);
   return image;
+}
+
+int OffscreenRenderer::readIdAt(int x, int y) {
+  if (x < 0 || y < 0 || x >= width() || y >= height()) return -1;
+  int id = -1;
+  targets_->read(kIdTarget, x, height() - 1 - y, 1, 1, GL_RED_INTEGER, GL_INT, &id);
+  return id;
 }
 
 cv::Mat OffscreenRenderer::readAttribute() {
@@ -161,6 +179,27 @@ void OffscreenRenderer::blitColorTo(unsigned framebuffer, int width, int height)
                       GL_NEAREST);
   gl::BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   gl::Viewport(0, 0, width, height);
+}
+
+void OffscreenRenderer::downsampleColorInto(OffscreenRenderer& target, OffscreenRenderer* scratch) {
+  const int factor = width() / std::max(target.width(), 1);
+  if ((factor != 2 && factor != 4) || target.width() * factor != width() || target.height() * factor != height())
+    throw std::invalid_argument("downsampleColorInto: " + std::to_string(width()) + "x" + std::to_string(height()) +
+                                " is not 2 or 4 times " + std::to_string(target.width()) + "x" +
+                                std::to_string(target.height()));
+  if (factor == 4) {
+    if (!scratch) throw std::invalid_argument("downsampleColorInto: 4:1 needs a scratch renderer");
+    scratch->resize(width() / 2, height() / 2);
+    downsampleColorInto(*scratch);
+    scratch->downsampleColorInto(target);
+    return;
+  }
+  target.bindColorOnly();  // draws into the colour attachment only
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, targets_->framebuffer());
+  gl::ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl::BlitFramebuffer(0, 0, width(), height(), 0, 0, target.width(), target.height(), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, target.targets_->framebuffer());
+  checkGlError("OffscreenRenderer::downsampleColorInto");
 }
 
 }  // namespace dtf::render

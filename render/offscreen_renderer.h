@@ -32,6 +32,13 @@ class OffscreenRenderer {
   void setCamera(const CameraIntrinsics& camera, float nearMetres = 0.01f, float farMetres = 100.f);
   const Eigen::Matrix4f& projection() const { return projection_; }
   void setBackground(const Eigen::Vector3f& rgb) { background_ = rgb; }
+  // Screenshots with a transparent background: clear() clears colour to (0, 0, 0, 0) instead, so
+  // the colour target holds premultiplied alpha (everything drawn is opaque, ImGui blends its
+  // alpha over it) and a box filter of it stays right at the edges.
+  void setTransparentBackground(bool transparent) { transparentBackground_ = transparent; }
+  // Supersampling: point sizes and line widths are multiplied by this, so that a picture drawn at
+  // N times the size and averaged down looks like the 1x one.
+  void setPixelScale(float scale) { pixelScale_ = scale; }
 
   // Clears colour to the background, camera z and attribute to 0, ids to -1.
   void clear();
@@ -47,14 +54,20 @@ class OffscreenRenderer {
 
   // Read-back, rows top-down as in OpenCV.
   cv::Mat readColor();        // CV_8UC3, BGR
+  cv::Mat readColorAlpha();   // CV_8UC4, BGRA as stored (premultiplied with a transparent background)
   cv::Mat readDepthMetres();  // CV_32F camera z, 0 where nothing was drawn
   cv::Mat readIds();          // CV_32S, -1 where nothing was drawn
+  int readIdAt(int x, int y);  // one pixel of it (x right, y down), -1 outside the picture (picking)
   cv::Mat readAttribute();    // CV_32FC3, the mesh attribute (x, y, z in channels 0, 1, 2), 0 elsewhere
 
   // For overlays (ImGui) drawn after the scene: only the colour target receives them.
   void bindColorOnly() { targets_->bindColorOnly(); }
   // Copies the colour target onto `framebuffer` (0: a window's) of the given size.
   void blitColorTo(unsigned framebuffer, int width, int height);
+  // Averages this colour target down into `target`'s, whose size must divide this one's by 2 or 4
+  // in both directions: linear blits at exactly 2:1 average 2x2 blocks, and two of them 4x4
+  // blocks (a box filter; 4:1 goes through `scratch`, which is resized to the 2:1 size).
+  void downsampleColorInto(OffscreenRenderer& target, OffscreenRenderer* scratch = nullptr);
 
  private:
   void beginDraw();
@@ -63,6 +76,8 @@ class OffscreenRenderer {
   GpuLines unitBox_;
   Eigen::Matrix4f projection_;
   Eigen::Vector3f background_{1.f, 1.f, 1.f};
+  bool transparentBackground_ = false;
+  float pixelScale_ = 1.f;
 };
 
 }  // namespace dtf::render

@@ -48,10 +48,14 @@ void RenderTargets::bindColorOnly() {
 }
 
 void RenderTargets::read(RenderTarget target, unsigned format, unsigned type, void* pixels) {
+  read(target, 0, 0, width_, height_, format, type, pixels);
+}
+
+void RenderTargets::read(RenderTarget target, int x, int y, int w, int h, unsigned format, unsigned type, void* pixels) {
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
   gl::ReadBuffer(GL_COLOR_ATTACHMENT0 + target);
   gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl::ReadPixels(0, 0, width_, height_, format, type, pixels);
+  gl::ReadPixels(x, y, w, h, format, type, pixels);
   checkGlError("RenderTargets::read");
 }
 

@@ -23,6 +23,8 @@ class RenderTargets {
   void bindColorOnly();
   // Reads one target, rows bottom-up as GL stores them, into `pixels`.
   void read(RenderTarget target, unsigned format, unsigned type, void* pixels);
+  // Reads the w x h rectangle whose lower-left pixel is (x, y) in GL's bottom-up rows.
+  void read(RenderTarget target, int x, int y, int w, int h, unsigned format, unsigned type, void* pixels);
   unsigned framebuffer() const { return framebuffer_; }
 
  private:

@@ -43,6 +43,18 @@ fi
   --panel editor objects --screenshot "$out/viewer_code_editor.png"
 "$viewer" --headless --frame assets/demo/clean/0000 --interp mug_0000,mug_0003,0.5 --offsets --slice 0 \
   --view shape --panel interp --screenshot "$out/viewer_interpolation.png"
+# The file browser on the demo's frames; a held-out real scan (never trained on) fitted by the
+# wide field in the shape view; the history after a scripted edit; a transparent, 4x supersampled
+# 3D view from a camera given as JSON; the UI at twice the scale.
+"$viewer" --headless --browse assets/demo/clean/0001 --screenshot "$out/viewer_file_browser.png"
+"$viewer" --headless --field assets/field_wide/model --mesh assets/real_scans/mug_green_cup.ply --mesh-category mug \
+  --screenshot "$out/viewer_user_mesh.png" >/dev/null
+"$viewer" --headless --edit mug --edit-steps pc1=1.5,pc2=-1,template=bowl,pc1=-0.5 --undo 1 --view shape \
+  --panel editor history --screenshot "$out/viewer_history.png"
+"$viewer" --headless --frame assets/demo/clean/0000 --detect --select 0 --screenshot-scope view --transparent --supersample 4 \
+  --camera '{"view":"scene","target":[0,0.05,0.85],"distance":0.9,"yaw_deg":35,"pitch_deg":30}' \
+  --screenshot "$out/viewer_transparent_view.png"
+"$viewer" --headless --frame assets/demo/clean/0001 --ui-scale 2 --size 1920x1200 --screenshot "$out/viewer_ui_scale_2.png"
 if command -v xvfb-run >/dev/null; then
   # The real window (GLFW on X), not the offscreen renderer: what a user sees after pressing D.
   xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --frame assets/demo/clean/0000 --detect --select 1 \

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/cli/command.h"
+#include "app/cli/local_ranks.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/category.h"
@@ -27,6 +28,7 @@ struct TrainClassifierArgs {
   int threads = 0;
   int steps = 0;
   bool resume = false;
+  options::DistributedFlags dist;
 };
 
 void printScore(const nets::ClassifierScore& s) {
@@ -42,8 +44,10 @@ void printScore(const nets::ClassifierScore& s) {
 }
 
 void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
+  if (runLocalRanks(a.dist)) return;
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
+  const auto group = joinTrainingGroup(a.dist, device);
   nets::PointClassifierConfig config = nets::readPointClassifierConfig(a.config);
   if (a.steps > 0) config.training.steps = a.steps;
   const int minPoints = static_cast<int>(config.training.minPoints);
@@ -80,8 +84,10 @@ void runTrainClassifier(const TrainClassifierArgs& a, const CLI::App& command) {
   nets::PointClassifierTrainingResult r;
   {
     TrainingInterruptScope interrupts;
-    r = stream ? nets::trainPointClassifier(config, *trainIndex, validation, a.out, device, a.resume, std::cerr, provenance)
-               : nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cerr, provenance);
+    r = stream ? nets::trainPointClassifier(config, *trainIndex, validation, a.out, device, a.resume, std::cerr, provenance,
+                                            nullptr, group)
+               : nets::trainPointClassifier(config, train, validation, a.out, device, a.resume, std::cerr, provenance,
+                                            nullptr, group);
   }
   if (r.interrupted)
     exitInterruptedTraining(command, "step " + std::to_string(r.steps) + " of " + std::to_string(config.training.steps),
@@ -115,6 +121,7 @@ void registerTrainClassifier(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "memory", "stream"}))
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
+  options::addDistributedOptions(cmd, args->dist);
   cmd->callback([args, cmd] { runTrainClassifier(*args, *cmd); });
 }
 

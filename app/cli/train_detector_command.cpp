@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/cli/command.h"
+#include "app/cli/local_ranks.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/atomic_file.h"
@@ -30,11 +31,14 @@ struct TrainDetectorArgs {
   std::string data, config, out, field, init, split = "train", device = "cpu", frames = "auto";
   int threads = 0, maxFrames = 0;
   bool resume = false;
+  options::DistributedFlags dist;
 };
 
 void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
+  if (runLocalRanks(a.dist)) return;
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
+  const auto group = joinTrainingGroup(a.dist, device);
   nets::DetectorConfig config = nets::readDetectorConfig(a.config);
   nets::FieldCodeTable codes;
   if (!a.field.empty()) {
@@ -101,6 +105,7 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
   options.checkpointDir = out;
   options.resume = a.resume;
   options.progress = &std::cerr;
+  options.group = group;
   nets::DetectorTrainingReport report;
   {
     TrainingInterruptScope interrupts;
@@ -110,6 +115,7 @@ void runTrainDetector(const TrainDetectorArgs& a, const CLI::App& command) {
     exitInterruptedTraining(command, "step " + std::to_string(report.stoppedAt) + " of " + std::to_string(config.steps),
                             out.string());
   if (report.resumedFrom) std::cout << "resumed from step " << report.resumedFrom << "\n";
+  if (!group->isMain()) return;  // rank 0 writes the model
 
   model.save(out);
   nets::writeDetectorLog(out / "training_log.csv", report.log);
@@ -146,6 +152,7 @@ void registerTrainDetector(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--init", args->init, "start from this trained detector folder's weights (fine-tuning)");
   cmd->add_flag("--resume", args->resume, "continue from OUT/detector_checkpoint.pt");
+  options::addDistributedOptions(cmd, args->dist);
   cmd->callback([args, cmd] { runTrainDetector(*args, *cmd); });
 }
 

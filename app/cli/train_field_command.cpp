@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/cli/command.h"
+#include "app/cli/local_ranks.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/number_format.h"
@@ -21,13 +22,16 @@ struct TrainFieldArgs {
   std::string data, config, out, device = "cpu", split = "train";
   int threads = 0, maxPerCategory = 0;
   bool resume = false;
+  options::DistributedFlags dist;
 };
 
 std::string throughput(double pps) { return rounded(pps / 1000) + "k pts/s"; }
 
 void runTrainField(const TrainFieldArgs& a, const CLI::App& command) {
+  if (runLocalRanks(a.dist)) return;
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
+  const auto group = joinTrainingGroup(a.dist, device);
   nets::FieldConfig config = nets::loadFieldConfig(a.config);
   auto shapes = loadFieldShapes(a.data, a.split, a.maxPerCategory);
   std::cout << "training the field on " << shapes.size() << " instances of " << a.data << " (" << a.split << "), "
@@ -38,6 +42,7 @@ void runTrainField(const TrainFieldArgs& a, const CLI::App& command) {
   options.checkpointDir = a.out;
   options.resume = a.resume;
   options.progress = &std::cerr;
+  options.group = group;
   nets::FieldTrainingReport report;
   {
     TrainingInterruptScope interrupts;
@@ -51,6 +56,7 @@ void runTrainField(const TrainFieldArgs& a, const CLI::App& command) {
                                 " of " + std::to_string(steps),
                             a.out);
   }
+  if (!group->isMain()) return;  // rank 0 writes the model
   nlohmann::json training = report.toJson();
   training["data"] = a.data;
   training["split"] = a.split;
@@ -78,6 +84,7 @@ void registerTrainField(CLI::App& app) {
   cmd->add_option("--max-per-category", args->maxPerCategory, "use at most N instances per category (0 = all)")
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
+  options::addDistributedOptions(cmd, args->dist);
   cmd->callback([args, cmd] { runTrainField(*args, *cmd); });
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/cli/command.h"
+#include "app/cli/local_ranks.h"
 #include "app/cli/shared_options.h"
 #include "app/cli/training_interruption.h"
 #include "core/common/error.h"
@@ -34,6 +35,7 @@ struct TrainPoseArgs {
   int steps = 0;  // > 0 replaces the config's training.steps (the ablation runs shorter)
   int stopAfter = 0;
   bool resume = false;
+  options::DistributedFlags dist;
 };
 
 // Depth of one canonical mesh through the offscreen renderer; the GPU copy of each mesh is kept
@@ -60,8 +62,10 @@ class ViewRenderer {
 };
 
 void runTrainPose(const TrainPoseArgs& a, const CLI::App& command) {
+  if (runLocalRanks(a.dist)) return;
   nets::configureTorchThreads(a.threads);
   torch::Device device = nets::parseDevice(a.device);
+  const auto group = joinTrainingGroup(a.dist, device);
   nets::PoseTrainerInputs in;
   in.config = nets::readPoseConfig(a.config);
   if (a.steps > 0) in.config.training.steps = a.steps;
@@ -124,6 +128,7 @@ void runTrainPose(const TrainPoseArgs& a, const CLI::App& command) {
   nets::PoseTrainingResult r;
   {
     TrainingInterruptScope interrupts;
+    in.group = group;
     r = nets::trainPoseNetwork(in, a.out, device, a.resume, std::cerr);
   }
   const std::string at = "step " + std::to_string(r.steps) + " of " + std::to_string(in.config.training.steps);
@@ -160,6 +165,7 @@ void registerTrainPose(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "memory", "stream"}))
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "continue from OUT's checkpoint");
+  options::addDistributedOptions(cmd, args->dist);
   cmd->callback([args, cmd] { runTrainPose(*args, *cmd); });
 }
 

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -26,7 +27,13 @@ inline std::string shellQuoted(const std::string& s) {
 // The command's own command line as parsed (the program as the shell ran it, the subcommand path,
 // every option given), without the long options in `drop` (e.g. "stop-after"), plus --resume;
 // values quoted for a POSIX shell where needed.
-inline std::string resumeCommandLine(const CLI::App& command, const std::vector<std::string>& drop = {}) {
+// A rank started by `--procs N` (app/cli/local_ranks.cpp) has N in this variable: its resume line
+// drops the rendezvous flags the supervisor added and says --procs N again.
+inline constexpr const char* kLocalProcsVariable = "DTF_LOCAL_PROCS";
+
+inline std::string resumeCommandLine(const CLI::App& command, std::vector<std::string> drop = {}) {
+  const char* localProcs = std::getenv(kLocalProcsVariable);
+  if (localProcs) drop.insert(drop.end(), {"rank", "world-size", "dist-url", "procs"});
   std::vector<std::string> path;
   for (const CLI::App* app = &command; app; app = app->get_parent()) path.push_back(app->get_name());
   if (path.back().empty()) path.back() = "dtf";  // parse() names the root after argv[0]
@@ -42,6 +49,7 @@ inline std::string resumeCommandLine(const CLI::App& command, const std::vector<
     if (opt->get_items_expected_max() == 0) continue;  // a flag
     for (const std::string& value : opt->results()) line += " " + shellQuoted(value);
   }
+  if (localProcs) line += std::string(" --procs ") + localProcs;
   if (!resume) line += " --resume";
   return line;
 }

@@ -42,6 +42,14 @@ void CodeEditor::reset() {
   shape.setCode(shapeCode());
 }
 
+void CodeEditor::restore(const std::vector<float>& code, Category templateCategory) {
+  if (!active_ || code.size() != code_.size()) return;
+  if (code == code_ && templateCategory == templateCategory_) return;  // no re-mesh for nothing
+  code_ = code;
+  templateCategory_ = templateCategory;
+  shape.setCode(shapeCode());
+}
+
 field::ShapeCode CodeEditor::shapeCode() const {
   if (!weights_) return {};
   return field::deformedTemplate(*weights_, templateCategory_, code_);

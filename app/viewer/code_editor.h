@@ -26,6 +26,8 @@ class CodeEditor {
   void setValue(int i, float value);            // raw v[i]
   void setTemplateCategory(Category c);         // the template g the code deforms (the PCA stays)
   void reset();                                 // the starting code and template
+  // The code and template an undo brings back (the object, start code and PCA stay).
+  void restore(const std::vector<float>& code, Category templateCategory);
 
   const std::vector<float>& code() const { return code_; }
   const std::vector<float>& startCode() const { return start_; }

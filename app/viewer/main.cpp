@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     dtf::viewer::parseSize(options.size, &options.width, &options.height);
+    dtf::viewer::checkCameraOption(options);
     // Headless draws into memory only: without a picture to write (or timings to print) the run
     // would show nothing and say nothing.
     if (options.headless && options.screenshotPath.empty() && !options.bench)

@@ -24,11 +24,12 @@ void PanelLayout::beginFrame(float width, float height, float menuHeight, const 
   width_ = width;
   height_ = height;
   open_ = open;
+  margin_ = 8 * scale;
   top_ = menuHeight + margin_;
   // The left column holds checkboxes and short text; the right one the picture and the object
   // tables, whose seven columns need about 340 px. Both grow with the window, to a point.
-  leftWidth_ = std::clamp(0.22f * width, 260.f, 340.f);
-  rightWidth_ = std::clamp(0.34f * width, 340.f, 560.f);
+  leftWidth_ = std::clamp(0.22f * width, 260.f * scale, 340.f * scale);
+  rightWidth_ = std::clamp(0.34f * width, 340.f * scale, 560.f * scale);
   const float room = width - 3 * margin_;
   if (leftWidth_ + rightWidth_ > room) {  // under 800 px wide: both shrink alike
     const float s = std::max(room, 0.f) / (leftWidth_ + rightWidth_);
@@ -46,8 +47,8 @@ PanelSlot PanelLayout::slot(PanelId p) const {
   s.y = nextY_[c];
   float reserved = 0;
   for (int q = static_cast<int>(p) + 1; q < kPanelCount; ++q)
-    if (open_[static_cast<size_t>(q)] && column(static_cast<PanelId>(q)) == c) reserved += minHeight(static_cast<PanelId>(q)) + margin_;
-  s.maxHeight = std::max(bottom() - s.y - reserved, 40.f);
+    if (open_[static_cast<size_t>(q)] && column(static_cast<PanelId>(q)) == c) reserved += minHeight(static_cast<PanelId>(q)) * scale + margin_;
+  s.maxHeight = std::max(bottom() - s.y - reserved, 40.f * scale);
   return s;
 }
 

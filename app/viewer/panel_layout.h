@@ -24,6 +24,9 @@ class PanelLayout {
   // On (the default) the panels are placed every frame; off (a panel was dragged, or View >
   // Arrange panels unticked) they stay where the user put them.
   bool arrange = true;
+  // The UI scale (high-DPI, --ui-scale): widths, margins and minimum heights are multiplied by it,
+  // as ImGui's font and style are.
+  float scale = 1.f;
 
   // Starts a frame: the window size, the height of the menu bar above the columns, and which
   // panels will be drawn this frame.
@@ -43,6 +46,7 @@ class PanelLayout {
   // shape there); the window's middle before the first frame.
   float freeCentreX() const;
   float top() const { return top_; }
+  float width() const { return width_; }
   float bottom() const { return height_ - margin_; }
 
   // The height kept free for each open panel below the one being placed (its title bar and

@@ -4,6 +4,8 @@
 
 namespace dtf::viewer {
 
+float uiPx(float px) { return px * ImGui::GetFontSize() / 13.f; }  // 13: ImGui's default font size
+
 bool beginPanel(PanelLayout& layout, PanelId id, const char* title, bool* open, ImGuiWindowFlags flags) {
   const PanelSlot s = layout.slot(id);
   // Arranged: placed every frame, 0 as the height fits it to the content (within the constraint).

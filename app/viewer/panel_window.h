@@ -13,5 +13,8 @@ namespace dtf::viewer {
 bool beginPanel(PanelLayout& layout, PanelId id, const char* title, bool* open, ImGuiWindowFlags flags = 0);
 // Before ImGui::End of a panel whose beginPanel returned true.
 void endPanel(PanelLayout& layout, PanelId id);
+// A width in pixels at UI scale 1 (--ui-scale, high-DPI) at the current scale: item widths follow
+// the font, as ImGui's style does.
+float uiPx(float px);
 
 }  // namespace dtf::viewer

@@ -6,6 +6,7 @@
 
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/panel_window.h"
+#include "app/viewer/picking.h"
 #include "app/viewer/scene_view.h"
 #include "app/viewer/shape_actions.h"
 #include "app/viewer/shortcuts.h"
@@ -19,13 +20,13 @@ float textWidth(const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x;
 void ScenePanel::draw(ViewerState& state, bool* open) {
   if (!beginPanel(state.layout, PanelId::Scene, "Scene", open)) return;
   ImGui::Checkbox("Points (P)", &state.showPoints);
-  ImGui::SameLine(130);
+  ImGui::SameLine(uiPx(130));
   ImGui::Checkbox("Boxes (B)", &state.showBoxes);
   ImGui::Checkbox("Meshes (M)", &state.showMeshes);
-  ImGui::SameLine(130);
+  ImGui::SameLine(uiPx(130));
   ImGui::Checkbox("Grid (G)", &state.showGrid);
   ImGui::Checkbox("Axes (A)", &state.showAxes);
-  ImGui::SameLine(130);
+  ImGui::SameLine(uiPx(130));
   ImGui::Checkbox("Frustum (F)", &state.showSensor);
   ImGui::SliderFloat("Point size", &state.pointSizePx, 1.f, 6.f, "%.0f px");
   ImGui::Separator();
@@ -61,9 +62,10 @@ void FramePanel::draw(ViewerState& state, bool* open) {
   const size_t len = std::min(pathInput.size(), sizeof(buffer) - 1);
   std::copy_n(pathInput.c_str(), len, buffer);
   buffer[len] = 0;
-  ImGui::SetNextItemWidth(-50);
+  ImGui::SetNextItemWidth(-uiPx(50));
   const bool entered = ImGui::InputTextWithHint("##path", "prefix or folder", buffer, sizeof(buffer),
                                                 ImGuiInputTextFlags_EnterReturnsTrue);
+  noteItem(state.uiItems, "frame.path");
   pathInput = buffer;
   ImGui::SameLine();
   if ((ImGui::Button("Open") || entered) && !pathInput.empty()) openInput(state, pathInput);
@@ -110,6 +112,7 @@ void ImagePanel::draw(ViewerState& state, SceneView& scene, bool* open) {
       w = std::max(32.f, std::min(w, (slot.maxHeight - chrome) * aspect));
     }
     ImGui::Image(image.imguiId(), ImVec2(w, w / aspect));
+    pickInImagePanel(state, image.width(), image.height());  // a click selects the object there
     if (state.imageMode == ImageMode::Depth && state.scene) {
       ImGui::Text("%.2f m", state.scene->depthMinM);
       ImGui::SameLine();
@@ -145,6 +148,7 @@ void groundTruthTable(ViewerState& state) {
     std::snprintf(label, sizeof(label), "%zu##gt", k);
     if (ImGui::Selectable(label, state.selected == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
       selectObject(state, state.selected == static_cast<int>(k) ? -1 : static_cast<int>(k));
+    noteItem(state.uiItems, "objects.truth" + std::to_string(k));
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(categoryName(o.category).c_str());
     ImGui::TableNextColumn();
@@ -174,6 +178,7 @@ void predictionTable(ViewerState& state) {
     std::snprintf(label, sizeof(label), "%zu##pred", k);
     if (ImGui::Selectable(label, state.selectedPrediction == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
       selectPrediction(state, state.selectedPrediction == static_cast<int>(k) ? -1 : static_cast<int>(k));
+    noteItem(state.uiItems, "objects.prediction" + std::to_string(k));
     ImGui::TableNextColumn();
     if (p.category == p.detectedCategory) {
       ImGui::TextUnformatted(categoryName(p.category).c_str());
@@ -229,9 +234,10 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
   // Detect.
   ImGui::BeginDisabled(busy || !state.scene);
   if (ImGui::Button(busy ? "Detecting..." : "Detect (D)")) state.detectRequested = true;
+  noteItem(state.uiItems, "objects.detect");
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90);
+  ImGui::SetNextItemWidth(uiPx(90));
   ImGui::SliderInt("refine", &state.refineIterations, 0, 3);
   ImGui::SameLine();
   ImGui::BeginDisabled(state.selectedPrediction < 0);
@@ -248,7 +254,7 @@ void ObjectsPanel::draw(ViewerState& state, bool* open) {
       ImGui::Checkbox("ground truth (green)", &state.showGroundTruth);
     }
     // Near-zero scores are objects the points barely support: listed only on request.
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(uiPx(80));
     if (ImGui::SliderFloat("hide scores below", &state.minListedScore, 0.f, 0.5f, "%.2f")) ++state.predictionsVersion;
     if (const int hidden = hiddenPredictions(state); hidden > 0) {
       ImGui::SameLine();
@@ -289,11 +295,11 @@ void HelpPanel::draw(ViewerState& state, bool* open) {
 
 void drawErrorPopup(ViewerState& state) {
   if (!state.error.empty() && !ImGui::IsPopupOpen("Cannot open")) ImGui::OpenPopup("Cannot open");
-  ImGui::SetNextWindowSize(ImVec2(480, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(uiPx(480), 0), ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal("Cannot open", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::TextWrapped("%s", state.error.c_str());
     ImGui::TextDisabled("The previous scene stays open.");
-    if (ImGui::Button("OK", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+    if (ImGui::Button("OK", ImVec2(uiPx(120), 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
       state.error.clear();
       ImGui::CloseCurrentPopup();
     }

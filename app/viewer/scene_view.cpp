@@ -101,12 +101,14 @@ const LiveShape* SceneView::activeShape(const ViewerState& state) {
 }
 
 void SceneView::handleInput(ViewerState& state, float focalPx) const {
+  // The drags come from the gesture (motion since the press, a click moves nothing), not from
+  // io.MouseDelta, which holds the pointer's whole jump when it arrives and presses in one frame.
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureMouse) return;
+  const PointerGesture& pointer = state.pointer;
   render::OrbitCamera& camera = state.viewMode == ViewMode::Shape ? state.shapeCamera : state.camera;
-  if (io.MouseDown[0]) camera.rotate(io.MouseDelta.x, io.MouseDelta.y);
-  if (io.MouseDown[1] || io.MouseDown[2]) camera.pan(io.MouseDelta.x, io.MouseDelta.y, focalPx);
-  if (io.MouseWheel != 0.f) camera.zoom(io.MouseWheel);
+  if (pointer.orbitX != 0.f || pointer.orbitY != 0.f) camera.rotate(pointer.orbitX, pointer.orbitY);
+  if (pointer.panX != 0.f || pointer.panY != 0.f) camera.pan(pointer.panX, pointer.panY, focalPx);
+  if (!io.WantCaptureMouse && io.MouseWheel != 0.f) camera.zoom(io.MouseWheel);
 }
 
 void SceneView::syncPredictions(const ViewerState& state) {
@@ -164,7 +166,9 @@ void SceneView::draw(render::OffscreenRenderer& renderer, const ViewerState& sta
   syncPredictions(state);
   CameraIntrinsics view = render::intrinsicsForFov(renderer.width(), renderer.height(), kVerticalFovDegrees);
   // One shape: centred between the panels rather than behind one of them.
-  if (state.viewMode == ViewMode::Shape && state.layout.freeCentreX() > 0) view.cx = state.layout.freeCentreX() - 0.5;
+  // (In window pixels: a supersampled screenshot draws at a multiple of the window's size.)
+  if (state.viewMode == ViewMode::Shape && state.layout.freeCentreX() > 0 && state.layout.width() > 0)
+    view.cx = state.layout.freeCentreX() * renderer.width() / state.layout.width() - 0.5;
   renderer.setCamera(view, 0.01f, 50.f);
   renderer.setBackground({0.13f, 0.14f, 0.16f});
   renderer.clear();
@@ -183,11 +187,12 @@ void SceneView::drawShape(render::OffscreenRenderer& renderer, const ViewerState
   if (state.showAxes) renderer.drawLines(axes_, worldToCamera, 3.f);
   renderer.drawLines(canonicalBox_, worldToCamera, 1.f, -1, Eigen::Vector3f(0.4f, 0.42f, 0.48f));
   syncShape(*shape);
-  if (shapeMesh_.triangleCount() > 0) {
+  if (shapeMesh_.triangleCount() > 0 && !UserMeshLayer::replacesShape(state)) {
     render::MeshStyle style;
     if (!shape->options.correspondenceColors) style.color = Eigen::Vector3f(0.85f, 0.55f, 0.25f);
     renderer.drawMesh(shapeMesh_, worldToCamera, 0, style);
   }
+  userMesh_.draw(renderer, state, worldToCamera);
   if (shapeOffsets_.segmentCount() > 0) renderer.drawLines(shapeOffsets_, worldToCamera, 1.5f);
   if (shapeSlice_.size() > 0) renderer.drawPoints(shapeSlice_, worldToCamera, 4.f);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/viewer/image_texture.h"
+#include "app/viewer/user_mesh_layer.h"
 #include "app/viewer/viewer_state.h"
 #include "render/gpu_mesh.h"
 #include "render/gpu_point_cloud.h"
@@ -56,6 +57,7 @@ class SceneView {
   render::GpuPointCloud shapeSlice_;
   const LiveShape* shapeSource_ = nullptr;
   long shapeVersion_ = -1;
+  UserMeshLayer userMesh_;  // a user mesh with its fit
   ImageTexture image_, legend_;
   long imageKey_ = -1;
 };

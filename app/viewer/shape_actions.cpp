@@ -32,6 +32,7 @@ bool applyDetections(ViewerState& state, DetectionOutcome outcome) {
   ++state.predictionsVersion;
   state.selectedPrediction = -1;
   if (state.editor.prediction() >= 0) state.editor = CodeEditor{};
+  state.history.forgetPredictions();
   std::ostringstream s;
   s.precision(2);
   s << std::fixed << state.predictions.size() << " object(s) in " << outcome.seconds << " s";
@@ -60,6 +61,7 @@ void clearPredictions(ViewerState& state) {
   state.selectedPrediction = -1;
   state.detectStatus.clear();
   if (state.editor.prediction() >= 0) state.editor = CodeEditor{};
+  state.history.forgetPredictions();
 }
 
 void selectPrediction(ViewerState& state, int k) {
@@ -113,8 +115,13 @@ bool startInterpolation(ViewerState& state, const std::string& spec) {
       if (used != parts[2].size() || !(t >= 0.f && t <= 1.f))
         throw InputError("--interp " + spec, "T must be a number in [0, 1], got '" + parts[2] + "'");
     }
-    state.interpolation.setEndpoints(resolveEndpoint(parts[0], *state.field, state.predictions),
-                                     resolveEndpoint(parts[1], *state.field, state.predictions));
+    // "mesh": the fit of the user's mesh (user_mesh.h).
+    auto endpoint = [&](const std::string& name) {
+      if (name != "mesh") return resolveEndpoint(name, *state.field, state.predictions);
+      if (std::optional<CodeEndpoint> e = userMeshEndpoint(state)) return *e;
+      throw InputError("--interp " + spec, "'mesh' is the fit of a mesh of your own: open one first (--mesh FILE)");
+    };
+    state.interpolation.setEndpoints(endpoint(parts[0]), endpoint(parts[1]));
     state.interpolation.setT(t);
   } catch (const InputError& e) {
     state.error = e.what();

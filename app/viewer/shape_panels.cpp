@@ -27,8 +27,10 @@ bool inputText(const char* label, std::string& text) {
 void meshTiming(LiveShape& shape) {
   if (shape.meshResolution() > 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("mesh %d^3: %.0f ms, %zu triangles%s", shape.meshResolution(), shape.lastMeshMs(),
-                       shape.mesh().triangles.size(), shape.usedTemplateGrid() ? ", T from grid" : "");
+    // Two short lines, never wrapped: a time that gains a digit must not move the panel below
+    // it (the golden images hold this panel).
+    ImGui::Text("mesh %d^3 in %.0f ms", shape.meshResolution(), shape.lastMeshMs());
+    ImGui::Text("%zu triangles%s", shape.mesh().triangles.size(), shape.usedTemplateGrid() ? ", T from grid" : "");
     ImGui::PopStyleColor();
   }
   ImGui::Checkbox("template grid", &shape.options.templateGrid);
@@ -67,6 +69,7 @@ void viewToggle(ViewerState& state, ShapeSource source) {
 
 void EditorPanel::draw(ViewerState& state, bool* open) {
   if (!beginFieldWindow(PanelId::Editor, "Latent code", state, open)) return;
+  userMesh.draw(state);
   CodeEditor& e = state.editor;
   if (!e.active()) {
     ImGui::TextWrapped("Select a detected object and press Edit (or E), or start from a template:");
@@ -84,8 +87,11 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
     endPanel(state.layout, PanelId::Editor);
     return;
   }
+  const bool onUserMesh = editorOnUserMesh(state) && state.userMesh.fitted;
   if (e.prediction() >= 0)
     ImGui::TextWrapped("Object %d (%s): its deformation code v", e.prediction(), categoryName(e.category()).c_str());
+  else if (onUserMesh)
+    ImGui::TextWrapped("Your mesh's code v on the %s template", categoryName(e.category()).c_str());
   else
     ImGui::TextWrapped("Free shape on the %s template", categoryName(e.category()).c_str());
   viewToggle(state, ShapeSource::Editor);
@@ -101,6 +107,7 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
     char label[32];
     std::snprintf(label, sizeof label, "PC %d", k + 1);
     if (ImGui::SliderFloat(label, &value, -3.f, 3.f, "%.2f")) e.setCoefficient(k, value);
+    noteItem(state.uiItems, "editor.pc" + std::to_string(k + 1));
   }
   if (e.pca().components() == 0) ImGui::TextDisabled("The field has too few training codes of this category.");
   ImGui::Checkbox("raw values", &showRaw);
@@ -112,7 +119,7 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
       if (ImGui::SliderFloat(label, &value, -1.f, 1.f, "%.3f")) e.setValue(i, value);
     }
   }
-  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the prediction" : "Reset to the mean")) e.reset();
+  if (ImGui::Button(e.prediction() >= 0 ? "Reset to the prediction" : onUserMesh ? "Reset to the fit" : "Reset to the mean")) e.reset();
   ImGui::SameLine();
   if (ImGui::Button("Close")) {
     state.editor = CodeEditor{};
@@ -125,7 +132,8 @@ void EditorPanel::draw(ViewerState& state, bool* open) {
 void InterpolationPanel::draw(ViewerState& state, bool* open) {
   if (!beginFieldWindow(PanelId::Interpolation, "Interpolation", state, open)) return;
   Interpolation& in = state.interpolation;
-  const std::vector<CodeEndpoint> choices = endpointChoices(*state.field, state.predictions);
+  std::vector<CodeEndpoint> choices = endpointChoices(*state.field, state.predictions);
+  if (std::optional<CodeEndpoint> mine = userMeshEndpoint(state)) choices.insert(choices.begin(), std::move(*mine));
   auto pick = [&](const char* label, int* choice, const std::string& current) {
     if (ImGui::BeginCombo(label, current.empty() ? "(choose)" : current.c_str())) {
       for (int i = 0; i < static_cast<int>(choices.size()); ++i)
@@ -156,7 +164,7 @@ void InterpolationPanel::draw(ViewerState& state, bool* open) {
   if (ImGui::SliderFloat("t", &t, 0.f, 1.f, "%.2f")) in.setT(t);
   if (ImGui::Button(in.playing ? "Pause (Space)" : "Play (Space)")) in.playing = !in.playing;
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(120);
+  ImGui::SetNextItemWidth(uiPx(120));
   ImGui::SliderFloat("speed", &in.speed, 0.05f, 2.f, "%.2f /s");
   ImGui::Separator();
   ImGui::TextDisabled("deformation");

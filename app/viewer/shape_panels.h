@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/user_mesh_panel.h"
 #include "app/viewer/viewer_state.h"
 
 namespace dtf::viewer {
@@ -13,6 +14,7 @@ namespace dtf::viewer {
 struct EditorPanel {
   void draw(ViewerState& state, bool* open);
   bool showRaw = false;
+  UserMeshPanel userMesh;  // open a mesh of one's own, its fit
 };
 
 // Endpoints A and B, t with play, and the deformation display (correspondence colours, offset

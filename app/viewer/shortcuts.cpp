@@ -1,7 +1,9 @@
 #include "app/viewer/shortcuts.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
+#include "app/viewer/camera_views.h"
 #include "app/viewer/frame_actions.h"
 #include "app/viewer/shape_actions.h"
 
@@ -21,7 +23,9 @@ const std::vector<Shortcut>& shortcuts() {
       {'F', "F", "toggle the sensor frustum"}, {'D', "D", "detect (run the pipeline)"},
       {'E', "E", "edit the selected object's code"}, {kTab, "Tab", "scene view / shape view"},
       {kSpace, "Space", "play / pause the interpolation"}, {kF12, "F12", "save a screenshot"},
+      {'Z', "Ctrl-Z", "undo a shape edit"},    {'Z', "Ctrl-Shift-Z", "redo (also Ctrl-Y)"},
       {kF1, "F1", "toggle this help"},
+      {'C', "Ctrl+C", "copy the camera (JSON text)"}, {'V', "Ctrl+V", "paste a camera copied before"},
       {kEscape, "Esc", "quit"},
   };
   return table;
@@ -35,17 +39,28 @@ void resetView(ViewerState& state) {
 }
 void snapToSensor(ViewerState& state) { state.camera.snapToSensor(1.f); }
 
+// A text box being edited now takes the keys. Not io.WantTextInput: it lags a frame and still held
+// in the frame after Enter closed the path box, which swallowed a D tapped right after Enter.
+static bool editingText() {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  return g.ActiveId != 0 && g.InputTextState.ID == g.ActiveId;
+}
+
 bool handleShortcuts(ViewerState& state, bool* helpOpen) {
-  if (ImGui::GetIO().WantTextInput) return false;
+  if (editingText()) return false;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   if (ImGui::IsKeyPressed(kPageUp, true)) stepFrame(state, -1);
   if (ImGui::IsKeyPressed(kPageDown, true)) stepFrame(state, +1);
   if (pressed('R')) resetView(state);
-  if (pressed('C')) snapToSensor(state);
+  // Ctrl+C / Ctrl+V: the camera as JSON through the clipboard (camera_views.h), not C and V.
+  const bool ctrl = ImGui::GetIO().KeyCtrl;
+  if (ctrl && pressed('C')) copyCameraToClipboard(state);
+  if (ctrl && pressed('V')) pasteCamera(state, ImGui::GetClipboardText());
+  if (pressed('C') && !ctrl) snapToSensor(state);
   if (pressed('P')) state.showPoints = !state.showPoints;
   if (pressed('B')) state.showBoxes = !state.showBoxes;
   if (pressed('M')) state.showMeshes = !state.showMeshes;
-  if (pressed('V'))
+  if (pressed('V') && !ctrl)
     state.imageMode = state.imageMode == ImageMode::Color ? ImageMode::Depth : ImageMode::Color;
   if (pressed('G')) state.showGrid = !state.showGrid;
   if (pressed('A')) state.showAxes = !state.showAxes;
@@ -56,6 +71,8 @@ bool handleShortcuts(ViewerState& state, bool* helpOpen) {
   if (pressed(kTab)) state.viewMode = state.viewMode == ViewMode::Scene ? ViewMode::Shape : ViewMode::Scene;
   if (pressed(kSpace)) state.interpolation.playing = !state.interpolation.playing;
   if (pressed(kF12)) state.screenshotRequest = "dtf-screenshot.png";
+  if (ImGui::GetIO().KeyCtrl && pressed('Z')) ImGui::GetIO().KeyShift ? state.history.redo(state) : state.history.undo(state);
+  if (ImGui::GetIO().KeyCtrl && pressed('Y')) state.history.redo(state);
   if (pressed(kF1)) *helpOpen = !*helpOpen;
   return pressed(kEscape);
 }

@@ -7,9 +7,18 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 
+#include "app/viewer/camera_json.h"
+#include "app/viewer/camera_views.h"
+#include "app/viewer/edit_script.h"
 #include "app/viewer/frame_actions.h"
+#include "app/viewer/history_panel.h"
+#include "app/viewer/open_path.h"
+#include "app/viewer/path_kinds.h"
+#include "app/viewer/picking.h"
 #include "app/viewer/scene_view.h"
+#include "app/viewer/screenshot.h"
 #include "app/viewer/shape_actions.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/text_fit.h"
@@ -47,11 +56,11 @@ void glFinishForBench(ViewerHost&) { render::gl::Finish(); }
 // The shape view with nothing in it: what to do instead of an empty frame, in the band between
 // the panel columns.
 void drawEmptyShapeViewHint(const PanelLayout& layout) {
-  const float width = std::max(160.f, layout.centreRight() - layout.centreLeft() - 16);
+  const float width = std::max(160.f * layout.scale, layout.centreRight() - layout.centreLeft() - 16 * layout.scale);
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(0.5f * (layout.centreLeft() + layout.centreRight()), 0.45f * viewport->Size.y), ImGuiCond_Always,
                           ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(std::min(width, 420.f), 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(std::min(width, 420.f * layout.scale), 0), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.6f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
@@ -64,7 +73,8 @@ void drawEmptyShapeViewHint(const PanelLayout& layout) {
 
 }  // namespace
 
-ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std::move(options)) {
+ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings)
+    : options_(std::move(options)), stateReport_(options_.stateOut) {
   state_.persistSettings = persistSettings;
   std::error_code ec;
   if (!options_.assets.empty() && !std::filesystem::is_directory(options_.assets, ec))
@@ -87,6 +97,7 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
   else overrideFolder(pipeline.classifier, folders.classifier, "--classifier", "point classifier", "classifier_manifest.json");
   detection_ = std::make_unique<DetectionJob>(folders, pipeline);
   loadFieldWeights(state_, folders);
+  userMeshFit_ = std::make_unique<UserMeshFitJob>(folders.field, state_.field);
   if (persistSettings && !settingsFolder().empty()) state_.settings = loadSettings(settingsFolder() / "settings.json");
   // --intrinsics and --depth-scale apply to every frame opened; a bad one opens nothing, since a
   // frame read with another camera or other units would look plausible.
@@ -149,6 +160,26 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     editorOpen_ = true;
     state_.viewMode = ViewMode::Shape;
   }
+  if (!options_.mesh.empty()) {
+    state_.userMesh.up = options_.meshUp == "z" ? MeshUpAxis::Z : MeshUpAxis::Y;
+    if (openUserMesh(state_, options_.mesh)) {
+      if (!options_.meshCategory.empty()) setUserMeshCategory(state_, *categoryFromName(options_.meshCategory));
+      finishUserMeshFit(state_, *userMeshFit_);
+      if (state_.userMesh.fitted) std::cout << "dtf-viewer: " << state_.userMesh.file << ": " << state_.userMesh.fitStatus << "\n";
+      editorOpen_ = true;
+    }
+  }
+  if (!options_.editSteps.empty() || options_.undo > 0) runEditSteps(state_, options_.editSteps, options_.undo);
+  // --camera after what aims the shape camera (--edit, --interp, --mesh); --view still decides.
+  if (!options_.camera.empty()) {
+    try {
+      applyCamera(state_, readCameraArgument(options_.camera));
+    } catch (const InputError& e) {
+      state_.error = e.what();
+    }
+  }
+  state_.screenshot = {options_.screenshotScope == "view" ? ScreenshotScope::View : ScreenshotScope::Full,
+                       options_.transparent, options_.supersample};
   if (!options_.interp.empty()) {
     LiveShapeOptions& shape = state_.interpolation.shape.options;
     shape.offsets = options_.offsets;
@@ -176,12 +207,21 @@ ViewerApp::ViewerApp(ViewerOptions options, bool persistSettings) : options_(std
     editorOpen_ = wanted("editor");
     interpolationOpen_ = wanted("interp");
     exportOpen_ = wanted("export");
+    state_.browserOpen = wanted("browser");
+    state_.historyOpen = wanted("history");
+  }
+  if (!options_.browse.empty()) {
+    if (classifyPath(options_.browse).kind == PathKind::Missing)
+      state_.error = options_.browse + ": --browse: no such folder, frame or file";
+    browserPanel_.showFolder(options_.browse);
+    state_.browserOpen = true;
   }
 }
 
 void ViewerApp::drawMenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) state_.browserOpen = true;
     if (ImGui::MenuItem("Previous frame", "PageUp")) stepFrame(state_, -1);
     if (ImGui::MenuItem("Next frame", "PageDown")) stepFrame(state_, +1);
     if (ImGui::MenuItem("Export...", nullptr)) exportOpen_ = true;
@@ -195,6 +235,7 @@ void ViewerApp::drawMenuBar() {
     if (ImGui::MenuItem("Quit", "Esc")) quit_ = true;
     ImGui::EndMenu();
   }
+  drawEditMenu(state_);
   if (ImGui::BeginMenu("View")) {
     ImGui::MenuItem("Scene", nullptr, &sceneOpen_);
     ImGui::MenuItem("Frame", nullptr, &frameOpen_);
@@ -212,8 +253,11 @@ void ViewerApp::drawMenuBar() {
     ImGui::Separator();
     if (ImGui::MenuItem("Reset view", "R")) resetView(state_);
     if (ImGui::MenuItem("Sensor view", "C")) snapToSensor(state_);
+    ImGui::Separator();
+    drawCameraViewsMenu(state_);
     ImGui::EndMenu();
   }
+  drawScreenshotMenu(state_, exportPanel_.screenshot);
   if (!state_.framePrefix.empty()) {
     // Right-aligned after the menus, its front elided when the window is narrow.
     const float from = ImGui::GetCursorPosX() + 40, room = ImGui::GetWindowWidth() - from - 20;
@@ -226,10 +270,17 @@ void ViewerApp::drawMenuBar() {
 
 bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   if (!host.beginFrame(deltaSeconds)) return false;
+  trackPointer(state_.pointer, ImGui::GetIO(), host.inputEvents());
+  state_.uiItems.clear();
+  openDrops(host);
   // User UI first: it may change what the panels and the scene show.
   drawMenuBar();
-  if (handleShortcuts(state_, &helpOpen_)) quit_ = true;
+  if (handleShortcuts(state_, &helpOpen_)) {
+    if (state_.browserOpen) state_.browserOpen = false;  // Esc closes the file browser before it quits
+    else quit_ = true;
+  }
   pollDetection();
+  pollUserMeshFit(state_, *userMeshFit_);
   state_.interacting = ImGui::IsAnyItemActive();
   updateShapes(state_, deltaSeconds);
   // Panels, column by column in the layout's order (panel_layout.h): each is placed below the
@@ -239,6 +290,7 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   const std::array<bool, kPanelCount> shown = {sceneOpen_ && sceneView, frameOpen_ && sceneView, editorOpen_, exportOpen_,
                                                imageOpen_ && sceneView, interpolationOpen_, objectsOpen_};
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  state_.layout.scale = host.imgui().uiScale();
   state_.layout.beginFrame(viewport->Size.x, viewport->Size.y, ImGui::GetFrameHeight(), shown);
   if (shown[0]) scenePanel_.draw(state_, &sceneOpen_);
   if (shown[1]) framePanel_.draw(state_, &frameOpen_);
@@ -248,6 +300,9 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   if (shown[5]) interpolationPanel_.draw(state_, &interpolationOpen_);
   if (shown[6]) objectsPanel_.draw(state_, &objectsOpen_);
   if (helpOpen_) helpPanel_.draw(state_, &helpOpen_);
+  drawHistoryPanel(state_);
+  if (state_.browserOpen) browserPanel_.draw(state_, &state_.browserOpen);
+  state_.browserFolder = browserPanel_.folder().string();
   if (!sceneView && !SceneView::activeShape(state_)) drawEmptyShapeViewHint(state_.layout);
   // Editing or interpolating opens its panel.
   if (state_.editor.active() && state_.shapeSource == ShapeSource::Editor && state_.viewMode == ViewMode::Shape) editorOpen_ = true;
@@ -256,13 +311,32 @@ bool ViewerApp::frame(ViewerHost& host, SceneView& scene, float deltaSeconds) {
   render::OffscreenRenderer& renderer = host.renderer();
   scene.handleInput(state_, static_cast<float>(render::intrinsicsForFov(renderer.width(), renderer.height(),
                                                                         SceneView::kVerticalFovDegrees).fy));
+  pickInSceneView(state_, renderer);  // reads the id target of the picture on screen: before drawing
+  state_.history.observe(state_, ImGui::IsAnyItemActive());  // after every UI change of this frame
+  ScreenshotCapture shot(state_, renderer);  // a requested screenshot: before, during and after the panels
   scene.draw(renderer, state_);
+  shot.afterScene(scene, state_);
   // ImGui::Render over the scene, then show.
   host.endFrame();
-  saveScreenshot(host);
+  shot.save(state_);
   ++state_.frameNumber;
   state_.frameSeconds = deltaSeconds;
+  stateReport_.write(state_, detection_->running());
   return !quit_;
+}
+
+void ViewerApp::openDrops(ViewerHost& host) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('O', false)) state_.browserOpen = true;
+  for (const std::vector<std::string>& drop : host.takeDroppedPaths()) {
+    std::string folder;
+    const OpenOutcome outcome = openDroppedPaths(state_, drop, &folder);
+    if (outcome == OpenOutcome::Browse) {
+      browserPanel_.showFolder(folder);
+      state_.browserOpen = true;
+    }
+    if (outcome == OpenOutcome::Opened) state_.browserOpen = false;
+  }
 }
 
 void ViewerApp::pollDetection() {
@@ -278,18 +352,6 @@ void ViewerApp::pollDetection() {
 void ViewerApp::finishDetection() {
   detection_->wait();
   if (std::optional<DetectionOutcome> outcome = detection_->take()) applyDetections(state_, std::move(*outcome));
-}
-
-void ViewerApp::saveScreenshot(ViewerHost& host) {
-  if (state_.screenshotRequest.empty()) return;
-  const std::string path = state_.screenshotRequest;
-  state_.screenshotRequest.clear();
-  try {
-    writePngAtomically(path, host.renderer().readColor());
-    state_.status = "saved " + path;
-  } catch (const std::exception& e) {
-    state_.error = e.what();
-  }
 }
 
 // --bench: what the issue asks the viewer to measure, medians over repeated runs on this machine.
@@ -366,6 +428,7 @@ int ViewerApp::run() {
     }
   }
   if (!host) host = makeHeadlessHost(options_.width, options_.height);
+  host->imgui().setUiScale(options_.uiScale);
   state_.timedFrames = !options_.headless;
   std::cout << "dtf-viewer: " << (options_.headless ? "headless" : "window") << ", OpenGL "
             << host->context().description() << "\n";
@@ -380,18 +443,32 @@ int ViewerApp::run() {
   const long frames = options_.frames > 0 ? options_.frames : (options_.headless ? 3 : 0);
 
   SceneView scene;
+  // The browser's thumbnails are GL textures: freed while the host's context still lives.
+  struct ReleaseThumbnails {
+    FileBrowserPanel& panel;
+    ~ReleaseThumbnails() { panel.releaseTextures(); }
+  } releaseThumbnails{browserPanel_};
   if (options_.bench) return runBench(*host, scene);
   auto last = std::chrono::steady_clock::now();
   // Headless frames advance a fixed 1/60 s, so pictures do not depend on timing.
   float delta = 1.f / 60.f;
+  // --screenshot with a frame count is the last frame's screenshot request (its scope,
+  // transparency and supersampling); a window closed by the user leaves only its last picture.
+  const bool lastFrameShot = frames > 0 && !options_.screenshotPath.empty();
   while (frames == 0 || state_.frameNumber < frames) {
+    if (lastFrameShot && state_.frameNumber == frames - 1) state_.screenshotRequest = options_.screenshotPath;
     if (!frame(*host, scene, delta)) break;
+    if (options_.frameSleepMs > 0) std::this_thread::sleep_for(std::chrono::milliseconds(options_.frameSleepMs));
     auto now = std::chrono::steady_clock::now();
     if (!options_.headless) delta = std::chrono::duration<float>(now - last).count();
     last = now;
   }
+  if (lastFrameShot && state_.status != "saved " + options_.screenshotPath) {
+    std::cerr << "dtf-viewer: error: " << state_.error << "\n";
+    return 1;
+  }
   if (!options_.screenshotPath.empty()) {
-    writePngAtomically(options_.screenshotPath, host->renderer().readColor());
+    if (!lastFrameShot) writePngAtomically(options_.screenshotPath, host->renderer().readColor());
     std::cout << "dtf-viewer: wrote " << options_.screenshotPath << "\n";
   }
   return options_.headless && failedToOpen ? 1 : 0;

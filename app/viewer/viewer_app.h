@@ -4,14 +4,17 @@
 //   3. the panels, each draw(state, &open);
 //   4. the scene (camera input, then the 3D layers) into the renderer;
 //   5. host.endFrame: ImGui::Render drawn over the scene, shown in the window;
-//   6. a requested screenshot (button, F12), and after the last frame (--frames) the final one.
+//   6. a requested screenshot (button, F12, and with --frames the last frame's: screenshot.h).
 // Detect runs on a worker (detection_job.h) polled at step 2; shapes re-mesh at step 2 too.
 #pragma once
 #include <memory>
 
 #include "app/viewer/detection_job.h"
+#include "app/viewer/file_browser.h"
 #include "app/viewer/panels.h"
 #include "app/viewer/shape_panels.h"
+#include "app/viewer/state_report.h"
+#include "app/viewer/user_mesh_fit_job.h"
 #include "app/viewer/viewer_options.h"
 #include "app/viewer/viewer_state.h"
 
@@ -38,7 +41,7 @@ class ViewerApp {
  private:
   void drawMenuBar();
   void pollDetection();
-  void saveScreenshot(ViewerHost& host);
+  void openDrops(ViewerHost& host);  // paths dropped onto the window (open_path.h)
   int runBench(ViewerHost& host, SceneView& scene);
 
   ViewerOptions options_;
@@ -51,10 +54,13 @@ class ViewerApp {
   EditorPanel editorPanel_;
   InterpolationPanel interpolationPanel_;
   ExportPanel exportPanel_;
+  FileBrowserPanel browserPanel_;  // open while state_.browserOpen
   std::unique_ptr<DetectionJob> detection_;
+  std::unique_ptr<UserMeshFitJob> userMeshFit_;  // the fit of a user mesh (user_mesh.h)
   bool sceneOpen_ = true, frameOpen_ = true, imageOpen_ = true, objectsOpen_ = true, helpOpen_ = false;
   bool editorOpen_ = false, interpolationOpen_ = false, exportOpen_ = false;
   bool quit_ = false;
+  StateReporter stateReport_;  // --state-out
 };
 
 }  // namespace dtf::viewer

@@ -34,7 +34,10 @@ class WindowHost final : public ViewerHost {
   }
 
   render::OffscreenRenderer& renderer() override { return renderer_; }
+  render::ImGuiLayer& imgui() override { return imgui_; }
   const render::GlContext& context() const override { return window_; }
+  const std::vector<render::InputEvent>& inputEvents() const override { return imgui_.fedEvents(); }
+  std::vector<std::vector<std::string>> takeDroppedPaths() override { return window_.takeDroppedPaths(); }
 
  private:
   // Order matters: members are destroyed bottom-up while the window's context is still alive.
@@ -60,7 +63,9 @@ class HeadlessHost final : public ViewerHost {
   }
 
   render::OffscreenRenderer& renderer() override { return renderer_; }
+  render::ImGuiLayer& imgui() override { return imgui_; }
   const render::GlContext& context() const override { return *context_; }
+  const std::vector<render::InputEvent>& inputEvents() const override { return imgui_.fedEvents(); }
 
  private:
   std::unique_ptr<render::GlContext> context_;

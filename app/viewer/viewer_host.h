@@ -3,6 +3,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/gl_context.h"
 #include "render/imgui_layer.h"
@@ -20,6 +21,12 @@ class ViewerHost {
   virtual void endFrame() = 0;
   virtual render::OffscreenRenderer& renderer() = 0;
   virtual const render::GlContext& context() const = 0;
+  // The UI layer, for its scale (--ui-scale, high-DPI screens).
+  virtual render::ImGuiLayer& imgui() = 0;
+  // The window's input events the last beginFrame gave ImGui, in order (empty headless).
+  virtual const std::vector<render::InputEvent>& inputEvents() const = 0;
+  // The paths dropped onto the window since the last call, one list per drop (none headless).
+  virtual std::vector<std::vector<std::string>> takeDroppedPaths() { return {}; }
 };
 
 // Throws render::GlUnavailable when no window can open (no display). iniPath: where ImGui keeps

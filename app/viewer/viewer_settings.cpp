@@ -30,6 +30,10 @@ ViewerSettings loadSettings(const fs::path& file) {
     const nlohmann::json j = nlohmann::json::parse(in);
     for (const auto& r : j.value("recent", nlohmann::json::array()))
       if (r.is_string() && s.recent.size() < ViewerSettings::kMaxRecent) s.recent.push_back(r.get<std::string>());
+    // A view that is not {"name": text, "camera": object} is left out (re-saved without it).
+    for (const auto& v : j.value("views", nlohmann::json::array()))
+      if (v.is_object() && v.value("name", nlohmann::json()).is_string() && v.value("camera", nlohmann::json()).is_object())
+        s.views.push_back({v["name"].get<std::string>(), v["camera"].dump()});
   } catch (const std::exception&) {
     // A corrupt settings file is replaced on the next save.
   }
@@ -38,7 +42,9 @@ ViewerSettings loadSettings(const fs::path& file) {
 
 void saveSettings(const fs::path& file, const ViewerSettings& s) {
   fs::create_directories(file.parent_path());
-  writeBytesAtomically(file, nlohmann::json{{"recent", s.recent}}.dump(2) + "\n");
+  nlohmann::json views = nlohmann::json::array();
+  for (const NamedView& v : s.views) views.push_back({{"name", v.name}, {"camera", nlohmann::json::parse(v.camera, nullptr, false)}});
+  writeBytesAtomically(file, nlohmann::json{{"recent", s.recent}, {"views", views}}.dump(2) + "\n");
 }
 
 }  // namespace dtf::viewer

@@ -8,9 +8,16 @@
 
 namespace dtf::viewer {
 
+// A camera view kept under a name (View > Save view as...): `camera` is camera_json.h's text.
+struct NamedView {
+  std::string name, camera;
+};
+
 struct ViewerSettings {
   std::vector<std::string> recent;  // most recent first
   static constexpr size_t kMaxRecent = 10;
+  // Named camera views, in the order saved ("views" in the file; older files have none).
+  std::vector<NamedView> views;
 
   // Moves `path` to the front (no duplicates), keeping at most kMaxRecent.
   void addRecent(const std::string& path);

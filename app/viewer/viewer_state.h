@@ -5,12 +5,17 @@
 #include <string>
 
 #include "app/viewer/code_editor.h"
+#include "app/viewer/edit_history.h"
 #include "app/viewer/frame_list.h"
 #include "app/viewer/frame_scene.h"
 #include "app/viewer/interpolation.h"
 #include "app/viewer/panel_layout.h"
+#include "app/viewer/pointer_gesture.h"
+#include "app/viewer/ui_items.h"
 #include "app/viewer/predicted_objects.h"
+#include "app/viewer/screenshot.h"
 #include "app/viewer/shape_camera.h"
+#include "app/viewer/user_mesh.h"
 #include "app/viewer/viewer_settings.h"
 #include "core/geometry/camera_intrinsics.h"
 #include "render/orbit_camera.h"
@@ -65,7 +70,29 @@ struct ViewerState {
   render::OrbitCamera shapeCamera = shapeCameraFor(Category::Mug);  // aimShapeCamera: the shape's category
   bool interacting = false;  // a slider is being dragged: shapes re-mesh coarse
 
+  // A mesh of the user's own in the shape view (user_mesh.h): the file, its normalised mesh, the
+  // fit of the field's code to it (run by the app's UserMeshFitJob when fitRequested).
+  UserMesh userMesh;
+
+  // The 3D view's mouse this frame (pointer_gesture.h): orbit/pan motion since the press, and a
+  // click (not a drag) or double click with where it was, for picking.
+  PointerGesture pointer;
+  UiItems uiItems;  // widgets drawn this frame (ui_items.h), cleared at its start: for --state-out
+
+  // Undo / redo of the shape edits (edit_history.h: the app observes the state once per frame)
+  // and whether its panel (history_panel.h) is open.
+  EditHistory history;
+  bool historyOpen = false;
+
+  // The file browser (file_browser.h: File > Open..., ctrl-O, --panel browser, --browse DIR,
+  // a dropped folder without frames): whether it is open, and the folder it shows.
+  bool browserOpen = false;
+  std::string browserFolder;
+
   std::string screenshotRequest;  // written after the next frame, then cleared
+  // Screenshots: whole window or 3D view, transparent, supersampled (screenshot.h; the
+  // Screenshot menu and --screenshot-scope / --transparent / --supersample set them).
+  ScreenshotSettings screenshot;
 
   std::string error;   // shown in a modal popup until dismissed; the previous scene stays
   std::string status;  // one line shown in the frame panel

@@ -8,6 +8,7 @@
 #include "core/common/category.h"
 #include "core/common/error.h"
 #include "core/common/text_file.h"
+#include "core/data/random.h"
 #include "core/samples/pose_sample.h"
 #include "core/training/learning_rate.h"
 #include "core/training/loss_plot.h"
@@ -39,6 +40,12 @@ std::vector<Eigen::Vector3f> spoiled(const PoseTrainingSample& s, const std::vec
   return spoilLikeADetectorMask(s.points, all[pick(rng)].points, aug, rng);
 }
 
+// The generator of the batch's cloud `index` at `step`: its draws do not depend on the process
+// that prepares it.
+std::mt19937 cloudGenerator(uint64_t seed, int64_t step, int64_t index) {
+  return std::mt19937(static_cast<uint32_t>(hashSeeds(seed, static_cast<uint64_t>(step), static_cast<uint64_t>(index))));
+}
+
 // The training clouds by index, held in memory or read from their frames when fetched.
 struct TrainClouds {
   size_t size = 0;
@@ -51,7 +58,8 @@ PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const
                                       const std::vector<PoseTrainingSample>& validation,
                                       const std::filesystem::path& outDir, torch::Device device, bool resume,
                                       std::ostream& progress, const nlohmann::json& provenance,
-                                      const std::function<void(int64_t)>& onStep);
+                                      const std::function<void(int64_t)>& onStep,
+                                      const std::shared_ptr<DataParallelGroup>& group);
 }  // namespace
 
 void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const std::filesystem::path& png) {
@@ -117,26 +125,28 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
                                                    const std::vector<PoseTrainingSample>& validation,
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress, const nlohmann::json& provenance,
-                                                   const std::function<void(int64_t)>& onStep) {
+                                                   const std::function<void(int64_t)>& onStep,
+                                                   std::shared_ptr<DataParallelGroup> group) {
   TrainClouds clouds;
   clouds.size = train.size();
   clouds.category = [&train](size_t i) { return train[i].category; };
   clouds.hasPoints = [&train](size_t i) { return !train[i].points.empty(); };
   clouds.fetch = [&train](size_t i) { return std::shared_ptr<const PoseTrainingSample>(std::shared_ptr<void>(), &train.at(i)); };
-  return trainOn(config, clouds, validation, outDir, device, resume, progress, provenance, onStep);
+  return trainOn(config, clouds, validation, outDir, device, resume, progress, provenance, onStep, group);
 }
 
 PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config, const SceneSampleIndex& train,
                                                    const std::vector<PoseTrainingSample>& validation,
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress, const nlohmann::json& provenance,
-                                                   const std::function<void(int64_t)>& onStep) {
+                                                   const std::function<void(int64_t)>& onStep,
+                                                   std::shared_ptr<DataParallelGroup> group) {
   TrainClouds clouds;
   clouds.size = train.size();
   clouds.category = [&train](size_t i) { return train.category(i); };
   clouds.hasPoints = [&train](size_t i) { return train.pointCount(i) > 0; };
   clouds.fetch = [&train](size_t i) { return std::make_shared<const PoseTrainingSample>(train.load({i}).front()); };
-  return trainOn(config, clouds, validation, outDir, device, resume, progress, provenance, onStep);
+  return trainOn(config, clouds, validation, outDir, device, resume, progress, provenance, onStep, group);
 }
 
 namespace {
@@ -145,7 +155,8 @@ PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const
                                       const std::vector<PoseTrainingSample>& validation,
                                       const std::filesystem::path& outDir, torch::Device device, bool resume,
                                       std::ostream& progress, const nlohmann::json& provenance,
-                                      const std::function<void(int64_t)>& onStep) {
+                                      const std::function<void(int64_t)>& onStep,
+                                      const std::shared_ptr<DataParallelGroup>& group) {
   const PointClassifierTraining& opt = config.training;
   const int classes = config.classes();
   std::array<std::vector<size_t>, 7> byClass;
@@ -156,7 +167,12 @@ PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const
     if (byClass[static_cast<size_t>(c)].empty())
       throw InputError(outDir.string(), "no training cloud of class " + pointClassName(c) + ": a balanced batch needs all " +
                                             std::to_string(classes));
-  std::filesystem::create_directories(outDir);
+  const int ranks = group ? group->worldSize() : 1;
+  if (opt.batch < ranks)
+    throw std::invalid_argument("the batch of " + std::to_string(opt.batch) + " is less than the " +
+                                std::to_string(ranks) + " processes: every process needs at least one cloud");
+  const bool main = !group || group->isMain();
+  if (main) std::filesystem::create_directories(outDir);
   torch::manual_seed(opt.seed);
   PointClassifier net(config);
   net->to(device);
@@ -166,6 +182,7 @@ PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const
       cosineScheduleSpec(opt, resume, directoryCheckpoint(*net, optimizer, outDir / "checkpoint", device));
   spec.columns = kColumns;
   spec.logFile = outDir / "log.csv";
+  spec.group = group;
   // The window sums the loss, the clouds called right and the clouds seen.
   spec.row = [](const std::vector<double>& sums, int count, double lr, double seconds, double) {
     return std::vector<double>{sums[0] / count, sums[1] / sums[2], lr, seconds};
@@ -184,25 +201,40 @@ PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const
   const TrainingLoopResult run = loop.run([&](const StepContext& context) {
     std::mt19937 rng = seedStepGenerators(opt.seed, context.step);
     std::uniform_int_distribution<int> pickCategory(0, classes - 1);
+    // The whole batch's picks (class, cloud, neighbour), the same on every rank.
+    struct Pick {
+      int category = 0;
+      size_t cloud = 0, neighbour = 0;
+    };
+    std::vector<Pick> picks(static_cast<size_t>(opt.batch));
+    for (Pick& p : picks) {
+      p.category = pickCategory(rng);
+      const auto& pool = byClass[static_cast<size_t>(p.category)];
+      p.cloud = pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)];
+      p.neighbour = std::uniform_int_distribution<size_t>(0, train.size - 1)(rng);
+    }
+    const BatchShard shard = group ? shardOfBatch(opt.batch, group->rank(), ranks) : BatchShard{0, opt.batch};
     std::vector<torch::Tensor> clouds;
     std::vector<int64_t> labels;
-    for (int64_t b = 0; b < opt.batch; ++b) {
-      const int c = pickCategory(rng);
-      const auto& pool = byClass[static_cast<size_t>(c)];
-      const auto s = train.fetch(pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)]);
-      // The draws of spoiled(): the neighbour first, then the spoiling.
-      const auto neighbour = train.fetch(std::uniform_int_distribution<size_t>(0, train.size - 1)(rng));
-      auto cloud = spoilLikeADetectorMask(s->points, neighbour->points, config.augmentation, rng);
-      clouds.push_back(resamplePoints(cloud.empty() ? s->points : cloud, config.points, rng));
-      labels.push_back(c);
+    for (int64_t b = shard.begin; b < shard.end; ++b) {
+      const Pick& p = picks[static_cast<size_t>(b)];
+      std::mt19937 own = cloudGenerator(opt.seed, context.step, b);
+      const auto s = train.fetch(p.cloud);
+      const auto neighbour = train.fetch(p.neighbour);
+      auto cloud = spoilLikeADetectorMask(s->points, neighbour->points, config.augmentation, own);
+      clouds.push_back(resamplePoints(cloud.empty() ? s->points : cloud, config.points, own));
+      labels.push_back(p.category);
     }
     torch::Tensor target = torch::tensor(labels, torch::kLong).to(device);
     torch::Tensor logits = net->forward(torch::cat(clouds).to(device));
     torch::Tensor loss = torch::nn::functional::cross_entropy(logits, target);
-    return StepLoss{loss,
+    // This rank's share of the batch's mean (all of it in one process).
+    const double share = static_cast<double>(shard.size()) / static_cast<double>(opt.batch);
+    if (group) loss = loss * share;
+    return StepLoss{group ? loss * lossScaleForShard(group.get()) : loss,
                     {{"cross-entropy", loss}},
                     {loss.item<double>(), logits.argmax(1).eq(target).sum().item<double>(),
-                     static_cast<double>(opt.batch)}};
+                     static_cast<double>(shard.size())}};
   });
   const auto& rows = run.rows;
   if (run.stopped) return stoppedTrainingResult<PointClassifierTrainingResult>(run);
@@ -211,6 +243,7 @@ PointClassifierTrainingResult trainOn(const PointClassifierConfig& config, const
   result.steps = opt.steps;
   result.seconds = run.seconds;
   if (!rows.empty()) result.firstLoss = rows.front().cells[0], result.lastLoss = rows.back().cells[0];
+  if (!main) return result;  // rank 0 writes the model
   if (!validation.empty()) result.validation = scoreClassifier(net, validation, 99);
   nlohmann::json training = provenance.is_object() ? provenance : nlohmann::json::object();
   training["steps"] = opt.steps;

@@ -8,12 +8,14 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/samples/pose_sample.h"
 #include "core/samples/scene_sample_index.h"
 #include "nets/classifier/network.h"
+#include "nets/distributed/data_parallel.h"
 
 namespace dtf::nets {
 
@@ -51,13 +53,24 @@ void writePointClassifierLossCurve(const std::filesystem::path& logCsv, const st
 
 // onStep(stepsDone) after every step. Throws TrainingDiverged (core/training/divergence.h) when the
 // loss turns NaN.
+//
+// Each step draws, from the step's generator, the class, the cloud and the neighbour of every one
+// of the batch's clouds; the spoiling and resampling of cloud i draw from a generator of its own
+// (seed, step, i), so that a cloud does not depend on which process prepares it.
+// Data-parallel (group of N ranks, null: one process): rank r fetches and prepares only its shard
+// (shardOfBatch of the batch) and backpropagates its share of the global mean cross-entropy
+// (shard mean x shard / batch, times N for the engine's mean); only rank 0 writes files. The
+// encoder's batch norm normalises each rank's shard by its own statistics (as PyTorch's
+// DistributedDataParallel without SyncBatchNorm), so N ranks follow the single process's loss
+// within a batch-norm tolerance, not to float rounding; the running statistics saved are rank 0's.
 PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config,
                                                    const std::vector<PoseTrainingSample>& train,
                                                    const std::vector<PoseTrainingSample>& validation,
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress,
                                                    const nlohmann::json& provenance = nullptr,
-                                                   const std::function<void(int64_t)>& onStep = nullptr);
+                                                   const std::function<void(int64_t)>& onStep = nullptr,
+                                                   std::shared_ptr<DataParallelGroup> group = nullptr);
 // The same with the training clouds read from their frames as the batches draw them (the index's
 // samples, so the same training as with them in memory).
 PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& config, const SceneSampleIndex& train,
@@ -65,6 +78,7 @@ PointClassifierTrainingResult trainPointClassifier(const PointClassifierConfig& 
                                                    const std::filesystem::path& outDir, torch::Device device,
                                                    bool resume, std::ostream& progress,
                                                    const nlohmann::json& provenance = nullptr,
-                                                   const std::function<void(int64_t)>& onStep = nullptr);
+                                                   const std::function<void(int64_t)>& onStep = nullptr,
+                                                   std::shared_ptr<DataParallelGroup> group = nullptr);
 
 }  // namespace dtf::nets

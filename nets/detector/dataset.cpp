@@ -3,7 +3,10 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -164,12 +167,16 @@ torch::Tensor augmentColor(torch::Tensor c, const DetectorConfig& config, std::m
 
 }  // namespace
 
-DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
-                                std::mt19937* rng, torch::Device device) {
+namespace {
+// rngOf(i): the generator frame i's augmentations draw from (null: none).
+DetectorBatch detectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
+                            const std::function<std::mt19937*(size_t)>& rngOf, torch::Device device) {
   std::vector<torch::Tensor> color, depth, heat, codes, weight, seg;
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   const float j = static_cast<float>(config.colorJitter);
-  for (const DetectorFrame* f : frames) {
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const DetectorFrame* f = frames[i];
+    std::mt19937* rng = rngOf(i);
     auto c = colorInput(f->colorBgr);
     if (rng && j > 0) {
       // Gain and offset per channel in [0, 1] units: x' = g x + o, o in [-j/2, j/2].
@@ -196,6 +203,20 @@ DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames,
   b.codeWeight = torch::stack(weight).to(device);
   b.segmentation = torch::stack(seg).to(device);
   return b;
+}
+}  // namespace
+
+DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
+                                std::mt19937* rng, torch::Device device) {
+  return detectorBatch(frames, config, [rng](size_t) { return rng; }, device);
+}
+
+DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
+                                std::vector<std::mt19937>& generators, torch::Device device) {
+  if (generators.size() != frames.size())
+    throw std::invalid_argument("makeDetectorBatch: " + std::to_string(generators.size()) + " generators for " +
+                                std::to_string(frames.size()) + " frames");
+  return detectorBatch(frames, config, [&generators](size_t i) { return &generators[i]; }, device);
 }
 
 }  // namespace dtf::nets

@@ -65,5 +65,9 @@ struct DetectorBatch {
 // colour augmentations of the config; null = none.
 DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
                                 std::mt19937* rng, torch::Device device);
+// The same with frame i's augmentations drawn from generators[i] (one per frame), so that a
+// frame's draws depend neither on the other frames of the batch nor on the process preparing it.
+DetectorBatch makeDetectorBatch(const std::vector<const DetectorFrame*>& frames, const DetectorConfig& config,
+                                std::vector<std::mt19937>& generators, torch::Device device);
 
 }  // namespace dtf::nets

@@ -1,11 +1,13 @@
 #include "nets/detector/trainer.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <random>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/data/random.h"
 #include "core/training/learning_rate.h"
 #include "core/training/loss_plot.h"
 #include "nets/detector/losses.h"
@@ -144,9 +146,16 @@ DetectorTrainingReport trainDetector(DetectorNet& net, DetectorFrameSource& fram
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(config.learningRate));
   const bool checkpoints = !options.checkpointDir.empty();
   const auto checkpointFile = options.checkpointDir / kCheckpointName;
-  if (checkpoints) std::filesystem::create_directories(options.checkpointDir);
+  if (checkpoints && (!options.group || options.group->isMain())) std::filesystem::create_directories(options.checkpointDir);
 
+  const int ranks = options.group ? options.group->worldSize() : 1;
+  if (config.batchSize < ranks)
+    throw std::invalid_argument("batchSize " + std::to_string(config.batchSize) + " is less than the " +
+                                std::to_string(ranks) + " processes: every process needs at least one frame");
+  const BatchShard shard =
+      options.group ? shardOfBatch(config.batchSize, options.group->rank(), ranks) : BatchShard{0, config.batchSize};
   TrainingLoopSpec spec;
+  spec.group = options.group;
   spec.steps = config.steps;
   spec.logEvery = config.logEvery;
   spec.checkpointEvery = config.checkpointEvery;
@@ -200,26 +209,49 @@ DetectorTrainingReport trainDetector(DetectorNet& net, DetectorFrameSource& fram
   auto stepRng = [&config](int64_t step) {
     return std::mt19937(static_cast<uint32_t>(config.seed) * 7919u + static_cast<uint32_t>(step));
   };
+  // The whole batch's picks (the same on every rank), and this rank's shard of them.
   auto drawFrames = [&config, n = frames.size()](std::mt19937& rng) {
     std::uniform_int_distribution<size_t> pick(0, n - 1);
     std::vector<size_t> indices;
     for (int b = 0; b < config.batchSize; ++b) indices.push_back(pick(rng));
     return indices;
   };
+  auto shardOf = [shard](const std::vector<size_t>& picks) {
+    return std::vector<size_t>(picks.begin() + shard.begin, picks.begin() + shard.end);
+  };
   TrainingLoop loop(optimizer, std::move(spec));
   const TrainingLoopResult run = loop.run([&](const StepContext& context) {
     std::mt19937 rng = stepRng(context.step);
-    const auto held = frames.frames(drawFrames(rng));
+    const auto held = frames.frames(shardOf(drawFrames(rng)));
     if (context.step + 1 < config.steps) {
       std::mt19937 next = stepRng(context.step + 1);
-      frames.prefetch(drawFrames(next));
+      frames.prefetch(shardOf(drawFrames(next)));
     }
     std::vector<const DetectorFrame*> batchFrames;
-    for (const auto& f : held) batchFrames.push_back(f.get());
-    DetectorBatch batch = makeDetectorBatch(batchFrames, config, &rng, options.device);
+    std::vector<std::mt19937> generators;
+    for (size_t i = 0; i < held.size(); ++i) {
+      batchFrames.push_back(held[i].get());
+      generators.emplace_back(static_cast<uint32_t>(hashSeeds(static_cast<uint64_t>(config.seed),
+                                                              static_cast<uint64_t>(context.step),
+                                                              static_cast<uint64_t>(shard.begin) + i)));
+    }
+    DetectorBatch batch = makeDetectorBatch(batchFrames, config, generators, options.device);
     DetectorOutput out = net->forward(batch.color, batch.depth);
     DetectorLosses l = detectorLosses(out, batch.heatmap, batch.codes, batch.codeWeight, batch.segmentation, config);
-    return StepLoss{l.total,
+    if (options.group) {
+      // The normalisers of the whole batch (keypoints, code weight) replace the shard's: the
+      // shard's terms become its share of the global ones (as heatmapFocalLoss and codeMapLoss
+      // clamp them).
+      const double keypoints = (batch.heatmap >= 1.0f - 1e-6f).sum().item<double>();
+      const double weight = batch.codeWeight.sum().item<double>();
+      std::vector<double> global{keypoints, weight};
+      options.group->allReduceSum(global);
+      l.heatmap = l.heatmap * (std::max(keypoints, 1.0) / std::max(global[0], 1.0));
+      l.code = l.code * (std::max(weight, 1e-6) / std::max(global[1], 1e-6));
+      l.seg = l.seg * (static_cast<double>(shard.size()) / config.batchSize);
+      l.total = config.weightHeatmap * l.heatmap + config.weightCode * l.code + config.weightSeg * l.seg;
+    }
+    return StepLoss{options.group ? l.total * lossScaleForShard(options.group.get()) : l.total,
                     {{"heatmap", l.heatmap}, {"code", l.code}, {"segmentation", l.seg}},
                     {l.total.item<double>(), l.heatmap.item<double>(), l.code.item<double>(), l.seg.item<double>()}};
   });

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "nets/detector/dataset.h"
 #include "nets/detector/frame_source.h"
 #include "nets/detector/network.h"
+#include "nets/distributed/data_parallel.h"
 
 namespace dtf::nets {
 
@@ -33,6 +35,8 @@ struct DetectorTrainingOptions {
   int stopAfterStep = 0;
   std::function<void(int step, int steps, const DetectorLogRow& latest)> onStep;  // after every step
   std::ostream* progress = nullptr;  // a progress bar there, updated at every log row (null: none)
+  // Data-parallel training (null: one process), see trainDetector.
+  std::shared_ptr<DataParallelGroup> group;
 };
 
 struct DetectorTrainingReport {
@@ -46,6 +50,16 @@ struct DetectorTrainingReport {
 
 // Throws TrainingDiverged (core/training/divergence.h) when a loss turns NaN; stops after the step in
 // progress, with a checkpoint, when trainingInterruptRequested() (core/training/interrupt.h).
+//
+// Each step draws the whole batch's frames from the step's generator; frame i's augmentations draw
+// from a generator of (seed, step, i). Data-parallel (options.group of N ranks): rank r reads and
+// prepares only its shard of the frames (shardOfBatch of batchSize) and backpropagates its share
+// of the global loss: the focal loss's sum over the shard divided by the number of keypoints in
+// the whole batch, the code loss's weighted sum divided by the whole batch's weight (both
+// all-reduced before the loss), the segmentation's mean times shard / batch; times N for the
+// engine's mean. The batch norms normalise each shard by its own statistics (as PyTorch's
+// DistributedDataParallel without SyncBatchNorm), so N ranks follow one process's loss within a
+// batch-norm tolerance; the running statistics saved are rank 0's. Only rank 0 writes files.
 DetectorTrainingReport trainDetector(DetectorNet& net, const std::vector<DetectorFrame>& frames,
                                      const DetectorConfig& config, const DetectorTrainingOptions& options);
 // The same from any frame source: the batches (and so the losses and weights) depend only on the

@@ -4,9 +4,11 @@
 #pragma once
 #include <torch/torch.h>
 
+#include <optional>
 #include <vector>
 
 #include "core/samples/field_shapes.h"
+#include "nets/distributed/data_parallel.h"
 
 namespace dtf::nets {
 
@@ -15,6 +17,9 @@ struct FieldBatch {
   torch::Tensor sdf;       // [B * N] target (0 for surface points)
   torch::Tensor instance;  // [B * N] int64 row into the code tables
   torch::Tensor batchInstances;  // [B] the distinct rows drawn (for the code regulariser)
+  // Rows [k * volumePerInstance, (k + 1) * volumePerInstance) are the volume samples of the k-th
+  // instance of batchInstances (the surface samples follow all of them).
+  int64_t volumePerInstance = 0;
 };
 
 class FieldBatchSampler {
@@ -22,8 +27,12 @@ class FieldBatchSampler {
   FieldBatchSampler(const std::vector<FieldShape>& shapes, torch::Device device);
 
   // instances shapes (with replacement), pointsPerInstance samples each, surfaceFraction of them
-  // surface points with target 0 (only for shapes that have surface samples).
-  FieldBatch sample(int instances, int pointsPerInstance, float surfaceFraction) const;
+  // surface points with target 0 (only for shapes that have surface samples). Every draw is made
+  // for all `instances` (so it does not depend on the shard); with a shard only the instances
+  // [begin, end) of them are gathered: a data-parallel rank's part of the global batch, the same
+  // rows the single process gets for them.
+  FieldBatch sample(int instances, int pointsPerInstance, float surfaceFraction,
+                    std::optional<BatchShard> shard = std::nullopt) const;
 
   int numShapes() const { return static_cast<int>(volumeCount_.size(0)); }
 

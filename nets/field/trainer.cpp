@@ -81,6 +81,7 @@ class StageRunner {
     spec.checkpointEvery = options_.checkpointDir.empty() ? 0 : cfg_.checkpointEvery;
     spec.stopAfterStep = stage == options_.stopAfterStage ? options_.stopAfterStep : 0;
     spec.resume = startStep > 0;
+    spec.group = options_.group;
     if (!options_.checkpointDir.empty()) {
       CheckpointStore store;
       store.save = [&, stage](const CheckpointState& state, const std::vector<TrainingLogRow>& rows) {
@@ -137,7 +138,13 @@ class StageRunner {
       // resumed run trains exactly as the uninterrupted one would have.
       torch::manual_seed(static_cast<uint64_t>(cfg_.seed) * 1000003u + static_cast<uint64_t>(stage) * 100003u +
                          static_cast<uint64_t>(step));
-      FieldBatch batch = sampler_.sample(cfg_.instancesPerStep, cfg_.pointsPerInstance, cfg_.surfaceFraction);
+      const BatchShard shard = options_.group ? shardOfBatch(cfg_.instancesPerStep, options_.group->rank(),
+                                                             options_.group->worldSize())
+                                              : BatchShard{0, cfg_.instancesPerStep};
+      // This rank's share of the global (mean) loss, and the factor the engine's mean undoes.
+      const double share = static_cast<double>(shard.size()) / cfg_.instancesPerStep;
+      const double scale = lossScaleForShard(options_.group.get());
+      FieldBatch batch = sampler_.sample(cfg_.instancesPerStep, cfg_.pointsPerInstance, cfg_.surfaceFraction, shard);
       torch::Tensor sdfLoss, loss;
       // The terms besides the SDF's, read only to name the one that turned non-finite.
       std::vector<std::pair<std::string, torch::Tensor>> terms;
@@ -158,16 +165,31 @@ class StageRunner {
         terms = {{"sdf", sdfLoss}, {"code regularisation", reg}, {"correction", correction}, {"offset", offset}};
         if (cfg_.smoothnessWeight > 0) {
           // Offsets of nearby points should agree: a finite-difference estimate of |J_o|^2 on a
-          // quarter of the batch (the full Jacobian would need three extra backward passes).
-          const int64_t m = std::max<int64_t>(1, batch.points.size(0) / 4);
-          torch::Tensor e = torch::randn({m, 3}, batch.points.options());
+          // quarter of the batch (the full Jacobian would need three extra backward passes): the
+          // first quarter of every instance's points (of its volume samples), with directions
+          // drawn for the whole batch, so that the points and draws do not depend on the shard.
+          const int64_t perInstance = batch.volumePerInstance;
+          const int64_t q = std::max<int64_t>(1, std::min<int64_t>(perInstance, cfg_.pointsPerInstance / 4));
+          torch::Tensor e = torch::randn({cfg_.instancesPerStep, q, 3}, batch.points.options())
+                                .slice(0, shard.begin, shard.end)
+                                .reshape({-1, 3});
           e = e / e.norm(2, 1, true).clamp_min(1e-6) * cfg_.smoothnessStep;
-          torch::Tensor o2 = net_.deformNet->forward(batch.points.slice(0, 0, m) + e, v.slice(0, 0, m)).slice(1, 0, 3);
-          torch::Tensor diff = (o2 - out.offset.slice(0, 0, m)).pow(2).sum(1).mean() /
+          auto longOpts = torch::TensorOptions().dtype(torch::kInt64).device(batch.points.device());
+          torch::Tensor rows = (torch::arange(shard.size(), longOpts) * perInstance).unsqueeze(1) +
+                               torch::arange(q, longOpts).unsqueeze(0);
+          rows = rows.reshape({-1});
+          torch::Tensor o2 = net_.deformNet->forward(batch.points.index_select(0, rows) + e, v.index_select(0, rows))
+                                 .slice(1, 0, 3);
+          torch::Tensor diff = (o2 - out.offset.index_select(0, rows)).pow(2).sum(1).mean() /
                                (cfg_.smoothnessStep * cfg_.smoothnessStep);
           loss = loss + cfg_.smoothnessWeight * diff;
           terms.emplace_back("smoothness", diff);
         }
+      }
+      if (options_.group) {
+        loss = loss * share;
+        sdfLoss = sdfLoss * share;
+        return StepLoss{loss * scale, std::move(terms), {loss.item<double>(), sdfLoss.item<double>()}};
       }
       return StepLoss{loss, std::move(terms), {loss.item<double>(), sdfLoss.item<double>()}};
     });
@@ -270,6 +292,10 @@ FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>&
   if (shapes.size() != model.names.size()) throw std::invalid_argument("trainField: model and shapes differ in count");
   for (size_t i = 0; i < shapes.size(); ++i)
     if (shapes[i].name != model.names[i]) throw std::invalid_argument("trainField: instance order differs at " + shapes[i].name);
+  if (options.group && model.net->config.instancesPerStep < options.group->worldSize())
+    throw std::invalid_argument("instances_per_step " + std::to_string(model.net->config.instancesPerStep) +
+                                " is less than the " + std::to_string(options.group->worldSize()) +
+                                " processes: every process needs at least one instance of each step");
   FieldTrainingReport report;
   int startStage = 1, startStep = 0;
   std::vector<double> window;  // the loss log's window in progress: loss and SDF sums, step count

@@ -12,10 +12,12 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/samples/field_shapes.h"
+#include "nets/distributed/data_parallel.h"
 #include "nets/field/model.h"
 
 namespace dtf::nets {
@@ -45,6 +47,9 @@ struct FieldTrainingOptions {
   std::function<void(const TrainingStatus&)> onStep;  // after every step
   // A progress bar per stage there, updated at every log row (null: none).
   std::ostream* progress = nullptr;
+  // Data-parallel training (null: one process): this rank trains on its shard of every step's
+  // instances (shardOfBatch of instances_per_step), see trainField.
+  std::shared_ptr<DataParallelGroup> group;
 };
 
 struct FieldTrainingReport {
@@ -63,6 +68,15 @@ struct FieldTrainingReport {
 // model's instances must be `shapes` in the same order (names checked). Throws InputError for a
 // mismatch or a bad checkpoint, TrainingDiverged (core/training/divergence.h) when a loss turns NaN.
 // Stops after the step in progress when trainingInterruptRequested() (core/training/interrupt.h).
+//
+// Data-parallel (options.group of N ranks): every rank draws the step's whole batch (instances and
+// every point's uniform, then the smoothness directions) from the step's seed, as one process
+// would, and gathers only its shard's instances. Every term of the loss is a mean over rows of
+// equal count per instance, so a rank's share of the global loss is its shard's mean times
+// shard / instances_per_step; it backpropagates that times N (lossScaleForShard: the engine
+// averages gradients) and logs the share, which the loop sums over the ranks. The step's
+// gradient is the single process's up to float-reduction order. instances_per_step must be at
+// least N (a rank with no rows would have no gradient to average).
 FieldTrainingReport trainField(FieldModel& model, const std::vector<FieldShape>& shapes,
                                const FieldTrainingOptions& options);
 

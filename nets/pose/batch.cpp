@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "core/common/error.h"
 
@@ -22,11 +23,16 @@ torch::Tensor vectorTensor(const Eigen::Vector3d& v) {
 
 PoseBatch makePoseBatch(const std::vector<const PoseTrainingSample*>& samples, int64_t pointsPerObject,
                         const std::map<std::string, std::vector<Eigen::Vector3f>>& modelPoints, int64_t modelPointCount,
-                        const PoseFieldLink* field, std::mt19937& rng, torch::Device device) {
+                        const PoseFieldLink* field, std::vector<std::mt19937>& generators, torch::Device device) {
+  if (generators.size() != samples.size())
+    throw std::invalid_argument("makePoseBatch: " + std::to_string(generators.size()) + " generators for " +
+                                std::to_string(samples.size()) + " samples");
   std::vector<torch::Tensor> pts, R, t, size, model, v, tpl;
   std::vector<int64_t> cat;
   std::vector<uint8_t> sym;
-  for (const PoseTrainingSample* s : samples) {
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const PoseTrainingSample* s = samples[i];
+    std::mt19937& rng = generators[i];
     pts.push_back(resamplePoints(s->points, pointsPerObject, rng));
     R.push_back(matrixTensor(s->pose.R));
     t.push_back(vectorTensor(s->pose.t));

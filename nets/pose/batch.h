@@ -27,8 +27,10 @@ struct PoseBatch {
 
 // modelPoints: canonical surface points per instance name, at least modelPointCount each; a
 // sample whose instance is missing there throws InputError. field may be null (no codes).
+// generators: one per sample, which its point subsets draw from (so that a sample's draws do not
+// depend on the other samples of the batch, nor on which process prepares it).
 PoseBatch makePoseBatch(const std::vector<const PoseTrainingSample*>& samples, int64_t pointsPerObject,
                         const std::map<std::string, std::vector<Eigen::Vector3f>>& modelPoints, int64_t modelPointCount,
-                        const PoseFieldLink* field, std::mt19937& rng, torch::Device device);
+                        const PoseFieldLink* field, std::vector<std::mt19937>& generators, torch::Device device);
 
 }  // namespace dtf::nets

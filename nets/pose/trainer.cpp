@@ -6,6 +6,7 @@
 
 #include "core/common/error.h"
 #include "core/common/text_file.h"
+#include "core/data/random.h"
 #include "core/training/divergence.h"
 #include "core/training/learning_rate.h"
 #include "core/training/loss_plot.h"
@@ -102,28 +103,41 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
     return suffix.str();
   };
   if (onStep) spec.onStep = [&onStep](const StepReport& s) { onStep(s.done); };
+  spec.group = in.group;
+  const int ranks = in.group ? in.group->worldSize() : 1;
+  if (opt.batch < ranks)
+    throw std::invalid_argument("the batch of " + std::to_string(opt.batch) + " is less than the " +
+                                std::to_string(ranks) + " processes: every process needs at least one sample");
+  const BatchShard shard = in.group ? shardOfBatch(opt.batch, in.group->rank(), ranks) : BatchShard{0, opt.batch};
   TrainingLoop loop(optimizer, std::move(spec));
   net->train();
   const TrainingLoopResult run = loop.run([&](const StepContext& context) {
     std::mt19937 rng = seedStepGenerators(opt.seed, context.step);
+    // The whole batch's picks, the same on every rank: views first, then scene samples.
+    std::vector<size_t> picks;
+    for (int64_t i = 0; i < opt.batch; ++i) picks.push_back(i < viewPerBatch ? pickView(rng) : pickScene(rng));
     std::vector<const PoseTrainingSample*> batch;
+    std::vector<std::mt19937> generators;
     std::vector<size_t> streamedPicks, streamedSlots;
-    for (int64_t i = 0; i < opt.batch; ++i) {
+    for (int64_t i = shard.begin; i < shard.end; ++i) {
+      const size_t pick = picks[static_cast<size_t>(i)];
+      generators.emplace_back(static_cast<uint32_t>(
+          hashSeeds(static_cast<uint64_t>(opt.seed), static_cast<uint64_t>(context.step), static_cast<uint64_t>(i))));
       if (i < viewPerBatch) {
-        batch.push_back(&in.viewSamples[pickView(rng)]);
+        batch.push_back(&in.viewSamples[pick]);
       } else if (in.sceneIndex) {
-        streamedPicks.push_back(pickScene(rng));
+        streamedPicks.push_back(pick);
         streamedSlots.push_back(batch.size());
         batch.push_back(nullptr);
       } else {
-        batch.push_back(&in.sceneSamples[pickScene(rng)]);
+        batch.push_back(&in.sceneSamples[pick]);
       }
     }
-    // Read after every pick, before the batch's own draws: the generator runs as in memory.
+    // Only this rank's shard is read from the frames.
     const std::vector<PoseTrainingSample> streamed =
         streamedPicks.empty() ? std::vector<PoseTrainingSample>() : in.sceneIndex->load(streamedPicks);
     for (size_t j = 0; j < streamed.size(); ++j) batch[streamedSlots[j]] = &streamed[j];
-    PoseBatch b = makePoseBatch(batch, config.points, in.modelPoints, opt.modelPoints, in.field, rng, device);
+    PoseBatch b = makePoseBatch(batch, config.points, in.modelPoints, opt.modelPoints, in.field, generators, device);
     PoseLossTerms L;
     try {
       L = computePoseLosses(net, b, config, in.field);
@@ -133,7 +147,13 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
       if (std::string(e.what_without_backtrace()).find("non-finite") == std::string::npos) throw;
       throw TrainingDiverged(context.when + ": the rotation's SVD got non-finite values; " + context.hint());
     }
-    return StepLoss{L.total,
+    if (in.group) {
+      // Every term is a mean over the shard's samples (of equal counts per sample): its share of
+      // the batch's mean is the shard's mean times shard / batch.
+      const double share = static_cast<double>(shard.size()) / static_cast<double>(opt.batch);
+      for (torch::Tensor* t : {&L.total, &L.pose, &L.tr, &L.rotation, &L.translation, &L.size}) *t = *t * share;
+    }
+    return StepLoss{in.group ? L.total * lossScaleForShard(in.group.get()) : L.total,
                     {{"pose (Chamfer)", L.pose},
                      {"t-r", L.tr},
                      {"rotation", L.rotation},
@@ -159,6 +179,7 @@ PoseTrainingResult trainPoseNetwork(const PoseTrainerInputs& in, const std::file
   training["view_samples"] = views ? in.viewSamples.size() : 0;
   training["threads"] = torch::get_num_threads();
   net->eval();
+  if (in.group && !in.group->isMain()) return result;  // rank 0 writes the model
   savePoseModel(net, outDir, training);
   loop.saveCheckpoint();
   if (!rows.empty()) writeCurve(outDir / "loss_curve.png", rows);

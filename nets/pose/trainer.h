@@ -9,10 +9,12 @@
 #include <functional>
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/samples/scene_sample_index.h"
+#include "nets/distributed/data_parallel.h"
 #include "nets/pose/batch.h"
 #include "nets/pose/config.h"
 #include "nets/pose/network.h"
@@ -30,6 +32,14 @@ struct PoseTrainerInputs {
   Eigen::Matrix<double, 6, 3> meanSizes = Eigen::Matrix<double, 6, 3>::Constant(0.15);
   PoseFieldLink* field = nullptr;  // codes and template net; null: no codes, no L_t-r
   nlohmann::json provenance;       // stored in the manifest's "training" entry (data, field, command)
+  // Data-parallel training (null: one process). Every rank draws the step's picks for the whole
+  // batch from the step's generator, reads and prepares only its shard (shardOfBatch of the
+  // batch; sample i's point subsets draw from a generator of (seed, step, i)) and backpropagates
+  // its share of the batch's mean loss (times N: the engine averages gradients); rank 0 writes
+  // the files. The PointNet encoder's batch norm uses each shard's own statistics (as
+  // DistributedDataParallel without SyncBatchNorm): N ranks follow one process's loss within a
+  // batch-norm tolerance; the running statistics saved are rank 0's.
+  std::shared_ptr<DataParallelGroup> group;
 };
 
 struct PoseLossTerms {

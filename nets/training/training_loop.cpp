@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
@@ -48,6 +49,8 @@ void TrainingLoop::restoreWindow(const std::vector<double>& window) {
 }
 
 void TrainingLoop::save(int64_t step, double seconds) {
+  // Every rank holds the same weights: rank 0 alone writes them.
+  if (spec_.group && !spec_.group->isMain()) return;
   if (spec_.checkpoint) spec_.checkpoint->save(CheckpointState{step, seconds, windowState()}, rows_);
 }
 
@@ -55,6 +58,11 @@ void TrainingLoop::saveCheckpoint() { save(done_, seconds_); }
 
 TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepContext&)>& stepLoss) {
   TrainingLoopResult result;
+  DataParallelGroup* const group = spec_.group && spec_.group->distributed() ? spec_.group.get() : nullptr;
+  const bool writes = !group || group->isMain();  // the log, the progress bar, checkpoints
+  std::vector<torch::Tensor> parameters;
+  for (auto& g : optimizer_.param_groups())
+    for (auto& p : g.params()) parameters.push_back(p);
   double secondsBefore = 0;
   bool rowsFromCheckpoint = false;
   // The groups' rates as built, before a checkpoint is loaded: what spec.learningRate scales. (An
@@ -67,7 +75,7 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
       secondsBefore = loaded->first.seconds;
       restoreWindow(loaded->first.window);
       if (loaded->second) rows_ = *loaded->second, rowsFromCheckpoint = true;
-      if (spec_.progress)
+      if (spec_.progress && writes)
         *spec_.progress << "resuming " << spec_.label << " training at step " << result.startStep << " of "
                         << spec_.steps << "\n";
     }
@@ -75,8 +83,12 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
   if (result.startStep > 0 && !rowsFromCheckpoint && !spec_.logFile.empty() && std::filesystem::exists(spec_.logFile))
     rows_ = readTrainingLog(spec_.logFile, spec_.columns.size(), result.startStep);
 
+  // The same start on every rank whatever each one's initialisation drew (a resumed run loaded
+  // the same checkpoint everywhere already).
+  if (group) group->broadcastParameters(parameters);
+  const CommunicationStats statsBefore = group ? group->stats() : CommunicationStats{};
   std::optional<TrainingProgressBar> bar;
-  if (spec_.progress) bar.emplace(spec_.label, static_cast<int>(spec_.steps), *spec_.progress);
+  if (spec_.progress && writes) bar.emplace(spec_.label, static_cast<int>(spec_.steps), *spec_.progress);
   const auto t0 = std::chrono::steady_clock::now();
   auto windowStart = t0;
   auto runSeconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -91,6 +103,19 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
     result.interrupted = interrupted;
     if (stopped) save(done_, seconds_);
     else if (bar) bar->finish(spec_.progressSuffix && !rows_.empty() ? spec_.progressSuffix(rows_.back()) : "");
+    if (group) {
+      result.communication = group->stats();
+      result.communication.calls -= statsBefore.calls, result.communication.bytes -= statsBefore.bytes;
+      result.communication.seconds -= statsBefore.seconds;
+      const int64_t steps = std::max<int64_t>(1, done_ - result.startStep);
+      const CommunicationStats& g = result.gradientCommunication;
+      // For the scaling measurements: what a step exchanges, and how long rank 0 waits for it.
+      if (spec_.progress && writes)
+        *spec_.progress << spec_.label << " data-parallel over " << group->worldSize() << " ranks: gradients "
+                        << g.bytes / steps << " bytes in " << g.calls / steps << " all-reduce(s) per step, "
+                        << 1000 * g.seconds / steps << " ms per step; all collectives " << 1000 * result.communication.seconds / steps
+                        << " ms per step\n";
+    }
     return result;
   };
   std::vector<std::pair<std::string, double>> values;
@@ -112,6 +137,23 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
     // Read before the optimiser step: a non-finite loss stops the run with the weights of the last
     // finite step.
     const double loss = L.loss.item<double>();
+    // Distributed: one sum over the ranks of the logged values, whether a rank's loss is not
+    // finite and whether a rank was interrupted, so that every rank stops at the same step.
+    bool interruptedAnywhere = false;
+    if (group) {
+      std::vector<double> reduced = L.logged;
+      reduced.push_back(std::isfinite(loss) ? 0.0 : 1.0);
+      reduced.push_back(trainingInterruptRequested() ? 1.0 : 0.0);
+      group->allReduceSum(reduced);
+      interruptedAnywhere = reduced.back() > 0;
+      const double nonFinite = reduced[reduced.size() - 2];
+      reduced.resize(L.logged.size());
+      L.logged = std::move(reduced);
+      if (nonFinite > 0 && std::isfinite(loss))
+        throw TrainingDiverged(context.when + ": the loss of " + std::to_string(static_cast<int>(nonFinite)) +
+                               " other rank(s) of " + std::to_string(group->worldSize()) + " is not finite (rank " +
+                               std::to_string(group->rank()) + " stops with them); " + context.hint());
+    }
     if (!std::isfinite(loss)) {
       values.clear();
       for (const auto& [name, t] : L.terms) values.emplace_back(name, t.item<double>());
@@ -120,12 +162,14 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
     }
     optimizer_.zero_grad();
     L.loss.backward();
-    if (spec_.clipGradNorm > 0) {
-      std::vector<torch::Tensor> params;
-      for (auto& group : optimizer_.param_groups())
-        for (auto& p : group.params()) params.push_back(p);
-      torch::nn::utils::clip_grad_norm_(params, spec_.clipGradNorm);
+    if (group) {
+      const CommunicationStats before = group->stats();
+      group->averageGradients(parameters);
+      result.gradientCommunication.calls += group->stats().calls - before.calls;
+      result.gradientCommunication.bytes += group->stats().bytes - before.bytes;
+      result.gradientCommunication.seconds += group->stats().seconds - before.seconds;
     }
+    if (spec_.clipGradNorm > 0) torch::nn::utils::clip_grad_norm_(parameters, spec_.clipGradNorm);
     optimizer_.step();
 
     if (sums_.size() != L.logged.size()) sums_.assign(L.logged.size(), 0.0), count_ = 0;
@@ -149,15 +193,16 @@ TrainingLoopResult TrainingLoop::run(const std::function<StepLoss(const StepCont
       rows_.push_back(std::move(row));
       std::fill(sums_.begin(), sums_.end(), 0.0);
       count_ = 0;
-      if (!spec_.logFile.empty()) writeTrainingLog(spec_.logFile, spec_.columns, rows_, spec_.precision);
+      if (!spec_.logFile.empty() && writes) writeTrainingLog(spec_.logFile, spec_.columns, rows_, spec_.precision);
       if (bar) bar->update(static_cast<int>(done_), spec_.progressSuffix ? spec_.progressSuffix(rows_.back()) : "");
     }
     if (spec_.checkpointEvery > 0 && done_ % spec_.checkpointEvery == 0 && !last) save(done_, seconds_);
     if (spec_.onStep)
       spec_.onStep(StepReport{done_, spec_.steps, L.logged, rows_.empty() ? nullptr : &rows_.back(), seconds_,
                               seconds_ - secondsBefore});
+    if (group && group->options().debugKillAfterStep == done_) std::raise(SIGKILL);
     if (spec_.stopAfterStep > 0 && done_ == spec_.stopAfterStep && !last) return finish(true, false);
-    if (trainingInterruptRequested() && !last) return finish(true, true);
+    if ((group ? interruptedAnywhere : trainingInterruptRequested()) && !last) return finish(true, true);
   }
   return finish(false, false);
 }

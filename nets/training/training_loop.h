@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/training/learning_rate.h"
+#include "nets/distributed/data_parallel.h"
 #include "nets/training/checkpoint.h"
 
 namespace dtf::nets {
@@ -101,6 +102,15 @@ struct TrainingLoopSpec {
   std::string label;
   std::function<std::string(const TrainingLogRow&)> progressSuffix;
   std::function<void(const StepReport&)> onStep;
+
+  // Data-parallel training (nets/distributed/data_parallel.h); null or a group of one: a single
+  // process. With one: rank 0's parameters are broadcast after resume; after each backward the
+  // gradients are averaged over the ranks (before clipping and the step); every StepLoss::logged
+  // value is SUMMED over the ranks before it enters the window, so a trainer logs its shard's
+  // share (shardShare()) and rank 0's log is the global one; a non-finite loss on any rank stops
+  // every rank; only rank 0 writes the log, the progress bar and checkpoints (every rank loads
+  // the same checkpoint on resume, so the checkpoint folder must be shared or copied).
+  std::shared_ptr<DataParallelGroup> group;
 };
 
 // The loop's schedule from a trainer's options with the members of the configs' "training"
@@ -138,6 +148,8 @@ struct TrainingLoopResult {
   // Ended before the last step with a checkpoint: at stopAfterStep, or (interrupted) on
   // SIGINT/SIGTERM.
   bool stopped = false, interrupted = false;
+  // Data-parallel: this run's collectives, all of them and the gradients' alone.
+  CommunicationStats communication, gradientCommunication;
 };
 
 // A trainer's result for a run that ended early with a checkpoint (stopped or interrupted): its

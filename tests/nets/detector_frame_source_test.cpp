@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/common/error.h"
+#include "core/data/random.h"
 #include "core/io/meta_file.h"
 #include "core/io/nocs_frame_reader.h"
 #include "nets/detector/frame_source.h"
@@ -156,9 +157,10 @@ TEST(DetectorFrameSource, AutoStreamsWhenThePreparedFramesExceedTheLimit) {
   EXPECT_THROW(parseFrameHolding("disk"), std::invalid_argument);
 }
 
-// The batches are drawn as they always were: step s seeds mt19937(seed * 7919 + s), picks its
-// frames with the first draws and jitters colour with the next ones. Reading the next batch ahead
-// must not take draws of its own from that generator.
+// The batches are drawn as they always were: step s seeds mt19937(seed * 7919 + s) and picks its
+// frames with its draws; frame i of the batch jitters colour with a generator of its own,
+// mt19937(hashSeeds(seed, s, i)), so that its draws do not depend on which data-parallel rank
+// prepares it. Reading the next batch ahead must not take draws of its own from the generator.
 TEST(DetectorFrameSource, TheFirstStepTrainsOnTheStepSeedsDraw) {
   configureTorchThreads(1);
   DetectorConfig c = streamTestConfig();
@@ -172,7 +174,10 @@ TEST(DetectorFrameSource, TheFirstStepTrainsOnTheStepSeedsDraw) {
   std::uniform_int_distribution<size_t> pick(0, loaded.size() - 1);
   std::vector<const DetectorFrame*> batchFrames;
   for (int b = 0; b < c.batchSize; ++b) batchFrames.push_back(&loaded[pick(rng)]);
-  const DetectorBatch batch = makeDetectorBatch(batchFrames, c, &rng, torch::kCPU);
+  std::vector<std::mt19937> frameRngs;
+  for (int b = 0; b < c.batchSize; ++b)
+    frameRngs.emplace_back(static_cast<uint32_t>(hashSeeds(static_cast<uint64_t>(c.seed), 0, static_cast<uint64_t>(b))));
+  const DetectorBatch batch = makeDetectorBatch(batchFrames, c, frameRngs, torch::kCPU);
   const DetectorLosses expected = detectorLosses(expectedNet->forward(batch.color, batch.depth), batch.heatmap,
                                                  batch.codes, batch.codeWeight, batch.segmentation, c);
   torch::manual_seed(3);
