@@ -287,7 +287,9 @@ void HelpPanel::draw(ViewerState& state, bool* open) {
     ImGui::End();
     return;
   }
-  ImGui::TextUnformatted("Left drag      orbit\nRight drag     pan\nWheel          zoom");
+  ImGui::TextUnformatted(
+      "Click          select the object under the pointer (3D view or image)\nDouble-click   focus the camera on it\n"
+      "Left drag      orbit\nRight drag     pan\nWheel          zoom\nDrop a file    open a frame, folder or mesh");
   ImGui::Separator();
   for (const Shortcut& s : shortcuts()) ImGui::Text("%-14s %s", s.keys, s.action);
   ImGui::End();

@@ -15,6 +15,7 @@ constexpr int kEscape = 256, kTab = 258, kPageUp = 266, kPageDown = 267, kF1 = 2
 
 const std::vector<Shortcut>& shortcuts() {
   static const std::vector<Shortcut> table = {
+      {'O', "Ctrl+O", "open a frame, folder or mesh (file browser)"},
       {kPageUp, "PageUp", "previous frame"},   {kPageDown, "PageDown", "next frame"},
       {'R', "R", "reset the view"},            {'C', "C", "view from the sensor"},
       {'P', "P", "toggle the point cloud"},    {'B', "B", "toggle the boxes"},
@@ -23,7 +24,7 @@ const std::vector<Shortcut>& shortcuts() {
       {'F', "F", "toggle the sensor frustum"}, {'D', "D", "detect (run the pipeline)"},
       {'E', "E", "edit the selected object's code"}, {kTab, "Tab", "scene view / shape view"},
       {kSpace, "Space", "play / pause the interpolation"}, {kF12, "F12", "save a screenshot"},
-      {'Z', "Ctrl-Z", "undo a shape edit"},    {'Z', "Ctrl-Shift-Z", "redo (also Ctrl-Y)"},
+      {'Z', "Ctrl+Z", "undo a shape edit"},    {'Z', "Ctrl+Shift+Z", "redo (also Ctrl+Y)"},
       {kF1, "F1", "toggle this help"},
       {'C', "Ctrl+C", "copy the camera (JSON text)"}, {'V', "Ctrl+V", "paste a camera copied before"},
       {kEscape, "Esc", "quit"},

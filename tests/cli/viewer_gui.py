@@ -108,7 +108,7 @@ if state()["layers"]["grid"] == grid:
 step("three quick taps of G")
 
 # Open a frame: type its path in the Frame panel's box.
-s = wait_for("the path box", lambda s: "frame.path" in s["items"])
+s = settled("the path box", lambda s: "frame.path" in s["items"])
 x, y = centre(s["items"]["frame.path"])
 xdo("mousemove", *at(x, y), "click", 1)
 xdo("type", "--delay", 20, "d/0000")
@@ -119,6 +119,7 @@ step("open a frame (typed path)")
 # Detect: one quick tap of D.
 xdo("key", "d")
 s = wait_for("Detect's objects", lambda s: s["predictions"] > 0 and not s["detecting"], timeout=240)
+s = settled("the panels after Detect", lambda s: s["predictions"] > 0)  # the table grows: the view band moves
 step(f"detect (one tap of D, {s['predictions']} objects)")
 
 # Click an object in the 3D view, the pointer arriving from far away in the same instant: the
@@ -172,7 +173,7 @@ else:
 
 # Back to the scene (Tab), orbit by a drag, copy the camera, orbit again, paste it back.
 xdo("key", "Tab")
-s = wait_for("the scene view", lambda s: s["view"] == "scene")
+s = settled("the scene view", lambda s: s["view"] == "scene")
 left, right = s["view_band"]
 mx, my = int((left + right) / 2), 380
 camera = s["camera"]
